@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(flock2 VERSION 0.1.0 DESCRIPTION "Flock2 orientation-based flocking on Bullet" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLOCK2_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FLOCK2_BUILD_TOOLS "Build the flock2 command-line tools" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Bullet through pkg-config, single precision (notes/bullet-notes.md section 4).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(plugin)
+if(FLOCK2_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(FLOCK2_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installable CMake package: find_package(flock2) gives flock2::flock2.
+install(EXPORT flock2Targets NAMESPACE flock2:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flock2)
+configure_package_config_file(cmake/flock2Config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/flock2Config.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flock2)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/flock2ConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flock2Config.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/flock2ConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flock2)

@@ -1,0 +1,28 @@
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/flock2/version.hpp @ONLY)
+
+add_library(flock2
+  src/flight/body_state.cpp
+  src/flight/wing_profile.cpp
+  src/flight/flight_model.cpp
+  src/flight/attitude_controller.cpp
+  src/flight/flight_step.cpp
+  src/bullet/tick_hook.cpp
+  src/bullet/flock.cpp
+  src/bullet/turn_demand_source.cpp
+)
+add_library(flock2::flock2 ALIAS flock2)
+target_include_directories(flock2 PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen)
+target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS flock2 EXPORT flock2Targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/flock2 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/flock2/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flock2)

@@ -1,0 +1,106 @@
+#pragma once
+// The Bullet adapter: a flock of birds as rigid bodies in a caller's btDiscreteDynamicsWorld,
+// flown every substep by forces and torques only.
+
+#include <memory>
+#include <vector>
+
+#include "flock2/bullet/flock_snapshot.hpp"
+#include "flock2/bullet/turn_demand_source.hpp"
+#include "flock2/flight/flight_model.hpp"
+#include "flock2/flight/flight_step.hpp"
+
+class btDiscreteDynamicsWorld;
+class btRigidBody;
+class btCollisionShape;
+
+namespace flock2 {
+
+/// Collision group of birds; stays clear of Bullet's built-in groups 1..32. Birds are added
+/// with mask AllFilter & ~kBirdGroup: they collide with everything but other birds.
+inline constexpr int kBirdGroup = 1 << 6;
+
+/// Where and how fast a new bird starts. It starts wings level, nose along its velocity.
+struct BirdSpawn {
+  Vec3 position = Vec3::Zero();  ///< [m]
+  Vec3 velocity{10.0, 0.0, 0.0};  ///< [m/s], must not be vertical or zero (v_init: Appendix A)
+};
+
+/// What the flock computed for one bird in the last substep.
+struct BirdTelemetry {
+  FlightOutput flight;                      ///< forces, torque, commanded attitude
+  TurnDemand demand;                        ///< the turn demand it flew
+  Vec3 angular_acceleration = Vec3::Zero();  ///< (omega - omega_prev) / dt from the body [rad/s^2]
+};
+
+/// A flock attached to a caller's world.
+///
+/// Contract with Bullet's substep (notes/bullet-notes.md 1.2, 1.4):
+/// - When: once per substep, in the world's internal *pre-tick* callback, i.e. at the start of
+///   btDiscreteDynamicsWorld::internalSingleStepSimulation, before motion prediction, collision
+///   detection and the constraint solver. Forces applied there act in the same substep.
+/// - Reads: each bird's centre-of-mass position, linear and angular velocity and orientation.
+/// - Writes: each bird's accumulated force and torque only (clearForces(), applyCentralForce(),
+///   applyTorque()). It never sets a velocity or a transform, never touches the caller's bodies,
+///   the broadphase or the world's gravity.
+/// - Gravity: birds carry BT_DISABLE_WORLD_GRAVITY and zero body gravity; their weight m g is
+///   applied by the controller each substep, so any world gravity the caller uses for their own
+///   bodies is left alone. Forces applied to a bird from outside the flock are cleared.
+/// - Coexistence: a pre-tick callback the caller installed before constructing the Flock is kept
+///   and still runs, first, and the world user info pointer is left as the caller set it (so a
+///   caller's post-tick callback still sees its own pointer). Several flocks may share a world.
+///   Installing a new pre-tick callback *after* constructing a Flock replaces the flock's hook.
+/// - Threads: everything runs on the thread that calls stepSimulation(). Do not add or remove
+///   birds, or destroy the flock, while the world is stepping.
+class Flock {
+ public:
+  /// Attaches to `world` (which must outlive the flock) with one species' `params`. `wind` is
+  /// the uniform air velocity [m/s]. Throws std::invalid_argument for impossible parameters.
+  Flock(btDiscreteDynamicsWorld& world, const FlightParams& params, const Vec3& wind = Vec3::Zero());
+  /// Removes the birds from the world and detaches the pre-tick hook.
+  ~Flock();
+  Flock(const Flock&) = delete;
+  Flock& operator=(const Flock&) = delete;
+
+  /// Creates a bird rigid body (DISABLE_DEACTIVATION, group kBirdGroup) and returns its index.
+  /// Set-up only: allocates. Throws std::invalid_argument for a zero or vertical velocity.
+  std::size_t addBird(const BirdSpawn& spawn);
+  std::size_t size() const { return bodies_.size(); }
+
+  /// The rigid body of bird `i` (for reading; its forces are the flock's).
+  const btRigidBody& body(std::size_t i) const { return *bodies_[i]; }
+  /// The bird states gathered at the start of the last substep.
+  const FlockSnapshot& snapshot() const { return snapshot_; }
+  /// What the flock applied to bird `i` in the last substep.
+  const BirdTelemetry& telemetry(std::size_t i) const { return telemetry_[i]; }
+
+  /// Sets where turn demands come from (not owned; must outlive its use). Null means no demand:
+  /// every bird flies level and straight.
+  void setDemandSource(TurnDemandSource* source) { source_ = source; }
+  const FlightModel& model() const { return model_; }
+  const Vec3& wind() const { return wind_; }
+
+  /// Substeps flown since construction.
+  long substeps() const { return substeps_; }
+  /// Simulated time flown since construction [s].
+  double time() const { return time_; }
+
+ private:
+  static void onSubstep(void* self, float dt);
+  void substep(double dt);
+
+  btDiscreteDynamicsWorld& world_;
+  FlightModel model_;
+  Vec3 wind_;
+  std::unique_ptr<btCollisionShape> shape_;
+  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  FlockSnapshot snapshot_;
+  std::vector<Vec3> previous_angular_velocity_;
+  std::vector<TurnDemand> demands_;
+  std::vector<BirdTelemetry> telemetry_;
+  TurnDemandSource* source_ = nullptr;
+  long substeps_ = 0;
+  double time_ = 0.0;
+};
+
+}  // namespace flock2

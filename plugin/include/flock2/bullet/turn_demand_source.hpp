@@ -1,0 +1,53 @@
+#pragma once
+// Where a flock's turn demands come from: the interface, and a heading-hold implementation.
+
+#include <span>
+#include <vector>
+
+#include "flock2/bullet/flock_snapshot.hpp"
+#include "flock2/flight/attitude_controller.hpp"
+
+namespace flock2 {
+
+/// Computes every bird's turn demand for one substep.
+///
+/// Contract: Flock calls computeDemands() once per Bullet substep, from inside the world's
+/// pre-tick callback, on the thread that called stepSimulation(), after it has gathered
+/// `snapshot` (the state at the start of the substep) and before it computes any force. The
+/// implementation must write demands[i] for every bird i < snapshot.size(), may read the
+/// snapshot and its own members, and must not call into Bullet or change the flock.
+class TurnDemandSource {
+ public:
+  virtual ~TurnDemandSource() = default;
+
+  /// Fills `demands` (one per bird, same order as the snapshot). `time` is the simulated time at
+  /// the start of the substep [s], `dt` the substep length [s].
+  virtual void computeDemands(const FlockSnapshot& snapshot, double time, double dt,
+                              std::span<TurnDemand> demands) = 0;
+};
+
+/// Steers each bird toward a target heading in the horizontal plane: the demand is `gain` times
+/// the rotation about the vertical from the heading of its motion to the target, the heading
+/// error wrapped into (-pi, pi] (so a 180 degree demand turns right, level). A bird settles on
+/// its heading with time constant k_r / gain where its lift allows. Used by the demo's scripted
+/// turns and the flight tests.
+class HeadingHold final : public TurnDemandSource {
+ public:
+  /// `gain` is dimensionless; 1 makes the demanded turn rate error / k_r.
+  explicit HeadingHold(double gain = 1.0) : gain_(gain) {}
+
+  /// Sets bird `bird`'s target heading [rad] (0 along +x, positive toward +z). Birds without a
+  /// target keep the heading they had when first seen.
+  void setTarget(std::size_t bird, double heading);
+  /// The target heading of `bird` [rad], or NaN before it is set or first seen.
+  double target(std::size_t bird) const;
+
+  void computeDemands(const FlockSnapshot& snapshot, double time, double dt,
+                      std::span<TurnDemand> demands) override;
+
+ private:
+  double gain_;
+  std::vector<double> targets_;  // NaN = not set yet
+};
+
+}  // namespace flock2

@@ -1,0 +1,71 @@
+#pragma once
+// The flight parameters of one bird species: the user-facing description, SI units.
+// Defaults are the paper's Appendix A (Hoetzlein 2024) for the starling, Sturnus vulgaris; the
+// values the paper does not give are this project's, marked "ours" with their reasoning.
+
+namespace flock2 {
+
+/// Principal moments of inertia of the bird body about its centre of mass [kg m^2].
+struct BodyInertia {
+  /// About the forward axis F (roll). Ours: wings as two 5 g rods from 0.02 m to 0.19 m off the
+  /// axis (1.34e-4) plus a 70 g ellipsoidal body of 0.2 x 0.05 x 0.05 m (1.75e-5).
+  double roll = 1.5e-4;
+  /// About the up axis U (yaw): the wings' 1.34e-4 plus the body's 1.49e-4. Ours, as above.
+  double yaw = 2.8e-4;
+  /// About the side axis S (pitch): the body's 1.49e-4 plus the wing chord, small. Ours.
+  double pitch = 1.5e-4;
+};
+
+/// Flight parameters: aerodynamics, thrust, speed band and the attitude controller.
+/// Build a FlightModel from it once; the step reads only the FlightModel.
+struct FlightParams {
+  // --- Body and air (paper Appendix A) ---
+  double mass = 0.08;           ///< m [kg], Appendix A
+  double wing_area = 0.0224;    ///< A [m^2], Appendix A
+  double wing_span = 0.38;      ///< b [m], starling span 0.37-0.42 m (ours: mid value); sets AR
+  double air_density = 1.225;   ///< rho [kg/m^3], Appendix A
+  double gravity = 9.8;         ///< g [m/s^2], Appendix A; acts along world -y
+  BodyInertia inertia{};        ///< [kg m^2], ours (see BodyInertia)
+
+  // --- Wing profile (section 2.7 eqs. 20-22; calibration section 3.1) ---
+  /// C_L at the trim angle of attack (alpha = 0: body forward along the airflow), Appendix A and
+  /// section 3.1: 0.5714 carries 0.08 kg in level flight at 10 m/s.
+  double lift_coefficient_trim = 0.5714;
+  /// C_D at the trim angle, Appendix A (C_L / (L/D) with L/D = 3.3).
+  double drag_coefficient_trim = 0.1731;
+  /// Stall angle of attack alpha_0 [rad]. Ours: 15 degrees; the paper gives none and notes
+  /// that flapping birds avoid stall better than fixed wings (section 2.7). With the lifting-line
+  /// slope this puts C_L,max near 1.5, within the 1.2-1.8 reported for small passerines.
+  double stall_angle = 0.2617993877991494;
+  /// Sharpness M of the stall transition [1/rad], Beard & McLain, Small Unmanned Aircraft
+  /// (2012) eq. 4.10 (their value 50).
+  double stall_sharpness = 50.0;
+  /// Fraction of the maximum lift coefficient the controller commands (ours: 0.9 keeps a margin
+  /// from stall, as a pilot does).
+  double usable_lift_fraction = 0.9;
+
+  // --- Thrust and speed band (section 2.7 eq. 23, section 3.1 eq. 25) ---
+  double thrust = 0.2373;      ///< k_power [N], Appendix A; along the direction of motion
+  double min_speed = 5.0;      ///< v_min [m/s], Appendix A; thrust raised below it
+  double max_speed = 18.0;     ///< v_max [m/s], Appendix A; thrust cut above it
+  /// Thrust change per m/s outside [v_min, v_max] [1/(m/s)]: the thrust factor is
+  /// 1 + gain*(v_min - v) below and max(0, 1 - gain*(v - v_max)) above. Ours.
+  double speed_band_gain = 1.0;
+
+  // --- Attitude control (section 2.7 eqs. 17-19, Appendix A) ---
+  double reaction_time = 0.25;  ///< k_r [s], Appendix A: 250 ms to achieve a demanded turn
+  /// k_s, Appendix A (70 %). Here the stiffness of the aerodynamic restoring (weathercock)
+  /// torque toward the direction of motion, as a fraction of the attitude servo's stiffness at
+  /// trim dynamic pressure; it scales with dynamic pressure.
+  double dynamic_stability = 0.7;
+  /// Attitude servo natural frequency times k_r (ours: 5, so the body settles 5x faster than the
+  /// heading it follows: omega_n = 20 rad/s at k_r = 250 ms).
+  double attitude_bandwidth = 5.0;
+  double attitude_damping = 1.0;  ///< damping ratio zeta of the attitude servo (ours: critical)
+  /// Gain of the path-levelling pitch demand, -level_gain * gamma added to the pitch demand
+  /// (gamma = flight-path angle). Ours; it plays the role of the author's pitch_decay
+  /// (notes/flock2-reference.md 3.2): with no pitch demand a bird flies level.
+  double level_gain = 1.0;
+};
+
+}  // namespace flock2

@@ -1,0 +1,31 @@
+#include "flock2/bullet/turn_demand_source.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace flock2 {
+
+void HeadingHold::setTarget(std::size_t bird, double heading) {
+  if (bird >= targets_.size()) targets_.resize(bird + 1, std::numeric_limits<double>::quiet_NaN());
+  targets_[bird] = heading;
+}
+
+double HeadingHold::target(std::size_t bird) const {
+  return bird < targets_.size() ? targets_[bird] : std::numeric_limits<double>::quiet_NaN();
+}
+
+void HeadingHold::computeDemands(const FlockSnapshot& s, double, double,
+                                 std::span<TurnDemand> demands) {
+  if (targets_.size() < s.size()) targets_.resize(s.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const BodyFrame frame = BodyFrame::of(s.orientation[i]);
+    const double speed = s.velocity[i].norm();
+    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    if (std::isnan(targets_[i])) targets_[i] = headingOf(motion);
+    // A right turn (heading toward +z) is a rotation about -y.
+    const double error = wrapAngle(targets_[i] - headingOf(motion));
+    demands[i] = demandFromRotation(frame, -gain_ * error * kWorldUp);
+  }
+}
+
+}  // namespace flock2

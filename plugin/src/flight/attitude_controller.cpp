@@ -1,0 +1,137 @@
+#include "flock2/flight/attitude_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flock2 {
+namespace {
+
+// Rotation vector (axis * angle) [rad] of a unit quaternion, shortest way round.
+Vec3 rotationVector(Quat q) {
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const double s = q.vec().norm();
+  if (s < 1e-12) return 2.0 * q.vec();
+  return (2.0 * std::atan2(s, q.w()) / s) * q.vec();
+}
+
+// Rotation vector taking unit vector a onto unit vector b [rad].
+Vec3 rotationBetween(const Vec3& a, const Vec3& b) {
+  const Vec3 axis = a.cross(b);
+  const double s = axis.norm();
+  if (s < 1e-12) return Vec3::Zero();  // parallel (or exactly opposite: no preferred axis)
+  return (std::atan2(s, a.dot(b)) / s) * axis;
+}
+
+Vec3 perpendicularTo(const Vec3& v, const Vec3& unit) { return v - v.dot(unit) * unit; }
+
+}  // namespace
+
+TurnDemand demandFromRotation(const BodyFrame& frame, const Vec3& rotation) {
+  return {-rotation.dot(frame.up), rotation.dot(frame.side)};
+}
+
+Quat demandRotation(const BodyFrame& frame, const TurnDemand& d, double dt, double k_r) {
+  const double scale = dt / k_r;
+  const Quat yaw(Eigen::AngleAxisd(scale * d.yaw, -frame.up));
+  const Quat pitch(Eigen::AngleAxisd(scale * d.pitch, frame.side));
+  return pitch * yaw;
+}
+
+AttitudeTarget attitudeTarget(const FlightModel& model, const BodyState& state,
+                              const TurnDemand& demand, const Vec3& wind, double dt) {
+  const FlightParams& p = model.params();
+  const BodyFrame frame = BodyFrame::of(state.orientation);
+  const Vec3 flow = airflowDirection(state, frame, wind);
+  const double speed = (state.velocity - wind).norm();
+  AttitudeTarget t;
+
+  // Paper eqs. 17-19 plus the path-levelling demand about the horizontal axis.
+  const Quat q_demand = demandRotation(frame, demand, dt, p.reaction_time);
+  t.deflected_heading = q_demand * frame.forward;
+  Vec3 rate = rotationVector(q_demand) / dt;
+  const Vec3 horizontal = flow.cross(kWorldUp);
+  if (horizontal.squaredNorm() > 1e-12) {
+    rate += (-p.level_gain * pathAngleOf(flow) / p.reaction_time) * horizontal.normalized();
+  }
+  t.path_rate = rate;
+
+  // Lift per mass that bends the path at that rate and carries the weight (perpendicular parts).
+  const Vec3 turn_accel = speed * rate.cross(flow);
+  const Vec3 weight_support = -perpendicularTo(Vec3(0.0, -p.gravity, 0.0), flow);
+  Vec3 lift = weight_support + turn_accel;
+  const double qa = 0.5 * p.air_density * speed * speed * p.wing_area;
+  const double usable = qa * model.wing().maxLift() * p.usable_lift_fraction / p.mass;
+  if (lift.norm() > usable) {
+    t.lift_limited = true;
+    const double ws = weight_support.norm();
+    if (ws >= usable) {
+      lift = weight_support * (usable / std::max(ws, 1e-12));
+    } else {
+      // Largest s in [0, 1] with |weight_support + s turn_accel| = usable.
+      const double a = turn_accel.squaredNorm();
+      const double b = weight_support.dot(turn_accel);
+      const double c = ws * ws - usable * usable;
+      const double s = (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a;
+      lift = weight_support + std::clamp(s, 0.0, 1.0) * turn_accel;
+    }
+  }
+  t.lift_accel = lift;
+
+  // Lift direction sets the bank; its size the angle of attack (one cosine correction, since
+  // only cos(alpha) of the body-up lift is perpendicular to the flow).
+  const double lift_size = lift.norm();
+  Vec3 lift_dir;
+  if (lift_size > 1e-3 * p.gravity) {
+    lift_dir = lift / lift_size;
+  } else {
+    lift_dir = perpendicularTo(frame.up, flow);  // near zero g: keep the current roll
+    lift_dir = lift_dir.squaredNorm() > 1e-12 ? lift_dir.normalized() : Vec3(kWorldUp);
+  }
+  const double cl = qa > 1e-9 ? p.mass * lift_size / qa : model.wing().maxLift();
+  double alpha = model.wing().angleForLift(cl);
+  alpha = model.wing().angleForLift(cl / std::max(std::cos(alpha), 0.5));
+  t.angle_of_attack = alpha;
+
+  const Vec3 f_d = std::cos(alpha) * flow + std::sin(alpha) * lift_dir;
+  const Vec3 u_d = -std::sin(alpha) * flow + std::cos(alpha) * lift_dir;
+  Mat3 r;
+  r.col(0) = f_d;
+  r.col(1) = u_d;
+  r.col(2) = f_d.cross(u_d);
+  t.orientation = Quat(r).normalized();
+  t.bank = bankAngleOf({r.col(0), r.col(1), r.col(2)});
+  // The body turns with the path the commanded lift produces.
+  t.angular_velocity = speed > 1e-6 ? Vec3(flow.cross(lift + perpendicularTo(
+                                                              Vec3(0.0, -p.gravity, 0.0), flow)) /
+                                           speed)
+                                    : Vec3::Zero();
+  return t;
+}
+
+Mat3 worldInertia(const FlightModel& model, const Quat& orientation) {
+  const Mat3 r = orientation.toRotationMatrix();
+  return r * model.inertiaDiagonal().asDiagonal() * r.transpose();
+}
+
+Vec3 stabilityTorque(const FlightModel& model, const BodyFrame& frame, const Mat3& inertia,
+                     const Vec3& flow, double q) {
+  const double omega_n = model.attitudeFrequency();
+  const double stiffness =
+      model.params().dynamic_stability * (q / model.trimDynamicPressure()) * omega_n * omega_n;
+  return stiffness * (inertia * rotationBetween(frame.forward, flow));
+}
+
+Vec3 controlTorque(const FlightModel& model, const BodyState& state, const AttitudeTarget& target,
+                   const Mat3& inertia, const Vec3& flow, double q) {
+  const double omega_n = model.attitudeFrequency();
+  const double zeta = model.params().attitude_damping;
+  const Vec3 error = rotationVector(target.orientation * state.orientation.conjugate());
+  const Vec3 accel = omega_n * omega_n * error +
+                     2.0 * zeta * omega_n * (target.angular_velocity - state.angular_velocity);
+  const Vec3& w = state.angular_velocity;
+  const Vec3 restoring_at_target =
+      stabilityTorque(model, BodyFrame::of(target.orientation), inertia, flow, q);
+  return inertia * accel + w.cross(inertia * w) - restoring_at_target;
+}
+
+}  // namespace flock2

@@ -1,0 +1,82 @@
+#include "flock2/flight/flight_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace flock2 {
+namespace {
+
+BodyState levelAt(double speed) {
+  BodyState s;
+  s.velocity = Vec3(speed, 0, 0);
+  s.orientation = levelOrientation(s.velocity);
+  return s;
+}
+
+TEST(FlightModel, TrimSpeedOfAppendixAIsTenMetresPerSecond) {
+  const FlightModel model{FlightParams{}};
+  // sqrt(2 m g / (rho A C_L)) = sqrt(2 * 0.784 / (1.225 * 0.0224 * 0.5714)) = 9.99987 m/s.
+  EXPECT_NEAR(model.trimSpeed(), 10.0, 1e-3);
+}
+
+TEST(FlightModel, LevelFlightAtTrimBalancesWeightAndNearlyDrag) {
+  const FlightModel model{FlightParams{}};
+  const AeroForces f = aerodynamicForces(model, levelAt(10.0), Vec3::Zero());
+  EXPECT_NEAR(f.angle_of_attack, 0.0, 1e-12);
+  EXPECT_NEAR(f.lift.y(), 0.08 * 9.8, 1e-4);            // 0.784 N carries the weight
+  EXPECT_NEAR(f.lift.x(), 0.0, 1e-12);                  // perpendicular to the flow at trim
+  EXPECT_NEAR(-f.drag.x(), 0.5 * 1.225 * 100 * 0.0224 * 0.1731, 1e-9);  // 0.23750 N
+  EXPECT_NEAR(f.thrust.x(), 0.2373, 1e-12);             // k_power along the motion
+  EXPECT_NEAR(f.total().norm(), 0.0, 5e-4);             // net 0.0002 N: thrust 0.2373 vs drag
+  // Powers of paper section 3.1: P_lift = |L| v = 7.84 W, P_drag = |D| v = 2.375 W.
+  EXPECT_NEAR(f.lift.norm() * f.airspeed, 7.84, 0.01);
+  EXPECT_NEAR(f.drag.norm() * f.airspeed, 2.375, 0.001);
+}
+
+TEST(FlightModel, WindIsAirflow) {
+  const FlightModel model{FlightParams{}};
+  BodyState s = levelAt(12.0);
+  const AeroForces f = aerodynamicForces(model, s, Vec3(2.0, 0, 0));  // 2 m/s tailwind
+  EXPECT_NEAR(f.airspeed, 10.0, 1e-12);
+  EXPECT_NEAR(f.lift.y(), 0.784, 1e-3);
+}
+
+TEST(FlightModel, ThrustIsRaisedBelowAndCutAboveTheSpeedBand) {
+  const FlightParams p;
+  EXPECT_DOUBLE_EQ(speedBandFactor(p, 10.0), 1.0);
+  EXPECT_DOUBLE_EQ(speedBandFactor(p, 5.0), 1.0);
+  EXPECT_DOUBLE_EQ(speedBandFactor(p, 4.0), 2.0);
+  EXPECT_DOUBLE_EQ(speedBandFactor(p, 18.5), 0.5);
+  EXPECT_DOUBLE_EQ(speedBandFactor(p, 30.0), 0.0);
+}
+
+TEST(FlightModel, LiftIsAlongTheBodyUpAxis) {
+  const FlightModel model{FlightParams{}};
+  BodyState s = levelAt(10.0);
+  // Pitch the body 5 degrees nose up: lift follows the body up axis, tilted back.
+  s.orientation = Quat(Eigen::AngleAxisd(5 * M_PI / 180, Vec3::UnitZ())) * s.orientation;
+  const AeroForces f = aerodynamicForces(model, s, Vec3::Zero());
+  EXPECT_NEAR(f.angle_of_attack, 5 * M_PI / 180, 1e-12);
+  const Vec3 up = BodyFrame::of(s.orientation).up;
+  EXPECT_NEAR(f.lift.normalized().dot(up), 1.0, 1e-12);
+  EXPECT_GT(f.lift.norm(), 0.784 * 1.5);  // C_L(5 deg) = 0.5714 + 4.8 * 0.087 = 0.99
+}
+
+TEST(FlightModel, RejectsImpossibleParametersByName) {
+  FlightParams p;
+  p.min_speed = 20;  // above max_speed
+  try {
+    FlightModel model{p};
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("min_speed"), std::string::npos);
+  }
+  p = FlightParams{};
+  p.reaction_time = 0;
+  EXPECT_THROW(FlightModel{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flock2

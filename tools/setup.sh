@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package flock2 needs to build, test and run. Idempotent: quiet and
+# quick when everything is already there. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libbullet-dev       # Bullet 3.24, single precision (pkg-config: bullet)
+  libeigen3-dev       # Eigen 3.4, the model's vector math
+  libgtest-dev        # GoogleTest, the test suite
+  libcli11-dev        # CLI11, the command line
+  libtomlplusplus-dev # toml++, scene files
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"
