@@ -6,6 +6,9 @@ add_library(flock2
   src/flight/flight_model.cpp
   src/flight/attitude_controller.cpp
   src/flight/flight_step.cpp
+  src/social/social_terms.cpp
+  src/social/flock2_perception.cpp
+  src/bullet/broadphase_neighbours.cpp
   src/bullet/tick_hook.cpp
   src/bullet/flock.cpp
   src/bullet/turn_demand_source.cpp
@@ -15,7 +18,7 @@ target_include_directories(flock2 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen)
+target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -6,6 +6,9 @@ add_executable(flock2_tests
   flight/wing_profile_test.cpp
   flight/flight_model_test.cpp
   flight/attitude_controller_test.cpp
+  neighbours/neighbourhood_test.cpp
+  social/social_terms_test.cpp
+  bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp
   bullet/tick_hook_test.cpp
 )

@@ -22,7 +22,7 @@ struct TestWorld {
 class ConstantDemand final : public TurnDemandSource {
  public:
   explicit ConstantDemand(TurnDemand demand) : demand_(demand) {}
-  void computeDemands(const FlockSnapshot&, double, double, std::span<TurnDemand> d) override {
+  void computeDemands(const SubstepView&, std::span<TurnDemand> d) override {
     for (TurnDemand& x : d) x = demand_;
   }
 

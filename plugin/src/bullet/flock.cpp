@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -44,49 +45,99 @@ std::size_t Flock::addBird(const BirdSpawn& spawn) {
   body->setGravity(btVector3(0, 0, 0));
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setLinearVelocity(detail::toBullet(spawn.velocity));
+  const std::size_t n = bodies_.size() + 1;
+  body->setUserPointer(this);                // the neighbour search's flock tag
+  body->setUserIndex(static_cast<int>(n - 1));  // the bird's index in this flock
   world_.addRigidBody(body.get(), kBirdGroup, btBroadphaseProxy::AllFilter & ~kBirdGroup);
   bodies_.push_back(std::move(body));
 
-  const std::size_t n = bodies_.size();
   snapshot_.resize(n);
   previous_angular_velocity_.resize(n, Vec3::Zero());
   demands_.resize(n);
   telemetry_.resize(n);
+  if (search_) neighbourhood_.resize(n);
   return n - 1;
+}
+
+void Flock::enableNeighbourSearch(const NeighbourParams& params) {
+  search_ = std::make_unique<BroadphaseNeighbourSearch>(*world_.getBroadphase(), this, params,
+                                                        box_);
+  neighbourhood_.resize(bodies_.size());
+}
+
+void Flock::setPeriodicBox(const PeriodicBox& box) {
+  box_ = box;
+  if (search_) enableNeighbourSearch(search_->params());
 }
 
 void Flock::onSubstep(void* self, float dt) { static_cast<Flock*>(self)->substep(double(dt)); }
 
+namespace {
+
+// Adds the seconds since `start` to `total` and restarts the clock.
+void lap(std::chrono::steady_clock::time_point& start, double& total) {
+  const auto now = std::chrono::steady_clock::now();
+  total += std::chrono::duration<double>(now - start).count();
+  start = now;
+}
+
+}  // namespace
+
 void Flock::substep(double dt) {
-  const std::size_t n = bodies_.size();
+  const std::int64_t n = std::int64_t(bodies_.size());
+  auto clock = std::chrono::steady_clock::now();
+  // wrap: birds that left through a wrapped face re-enter through the opposite one.
+  if (box_.wraps()) {
+    for (std::int64_t i = 0; i < n; ++i) {
+      btRigidBody& b = *bodies_[i];
+      const Vec3 p = detail::toEigen(b.getCenterOfMassPosition());
+      const Vec3 w = box_.wrapped(p);
+      if (w == p) continue;
+      btTransform t = b.getCenterOfMassTransform();
+      t.setOrigin(detail::toBullet(w));
+      b.setCenterOfMassTransform(t);
+      world_.updateSingleAabb(&b);
+    }
+  }
+  lap(clock, times_.wrap);
   // gather: Bullet bodies -> snapshot.
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
     const btRigidBody& b = *bodies_[i];
     snapshot_.position[i] = detail::toEigen(b.getCenterOfMassPosition());
     snapshot_.velocity[i] = detail::toEigen(b.getLinearVelocity());
     snapshot_.orientation[i] = detail::toEigen(b.getOrientation()).normalized();
     snapshot_.angular_velocity[i] = detail::toEigen(b.getAngularVelocity());
   }
+  lap(clock, times_.gather);
+  // neighbours: broadphase queries.
+  if (search_) search_->search(snapshot_, neighbourhood_, threads_);
+  lap(clock, times_.neighbours);
   // perceive: turn demands for this substep.
   if (source_) {
-    source_->computeDemands(snapshot_, time_, dt, demands_);
+    const SubstepView view{snapshot_, search_ ? &neighbourhood_ : nullptr, time_, dt, threads_};
+    source_->computeDemands(view, demands_);
   } else {
     std::fill(demands_.begin(), demands_.end(), TurnDemand{});
   }
+  lap(clock, times_.perceive);
   // fly and apply.
-  for (std::size_t i = 0; i < n; ++i) {
+  const bool first = substeps_ == 0;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
     BirdTelemetry& t = telemetry_[i];
     t.demand = demands_[i];
     t.flight = fly(model_, snapshot_.state(i), demands_[i], wind_, dt);
     t.angular_acceleration =
-        substeps_ > 0 ? Vec3((snapshot_.angular_velocity[i] - previous_angular_velocity_[i]) / dt)
-                      : Vec3::Zero();
+        first ? Vec3::Zero()
+              : Vec3((snapshot_.angular_velocity[i] - previous_angular_velocity_[i]) / dt);
     previous_angular_velocity_[i] = snapshot_.angular_velocity[i];
     btRigidBody& b = *bodies_[i];
     b.clearForces();
     b.applyCentralForce(detail::toBullet(t.flight.force));
     b.applyTorque(detail::toBullet(t.flight.torque));
   }
+  lap(clock, times_.fly);
   ++substeps_;
   time_ += dt;
 }

@@ -14,8 +14,8 @@ double HeadingHold::target(std::size_t bird) const {
   return bird < targets_.size() ? targets_[bird] : std::numeric_limits<double>::quiet_NaN();
 }
 
-void HeadingHold::computeDemands(const FlockSnapshot& s, double, double,
-                                 std::span<TurnDemand> demands) {
+void HeadingHold::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
+  const FlockSnapshot& s = view.snapshot;
   if (targets_.size() < s.size()) targets_.resize(s.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < s.size(); ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);

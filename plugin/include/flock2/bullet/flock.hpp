@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "flock2/bullet/broadphase_neighbours.hpp"
 #include "flock2/bullet/flock_snapshot.hpp"
 #include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/flight/flight_model.hpp"
@@ -26,6 +27,16 @@ struct BirdSpawn {
   Vec3 velocity{10.0, 0.0, 0.0};  ///< [m/s], must not be vertical or zero (v_init: Appendix A)
 };
 
+/// Accumulated wall time of each stage of the flock's substep since construction [s].
+struct StageTimes {
+  double wrap = 0;        ///< moving birds across wrapped faces
+  double gather = 0;      ///< bodies -> snapshot
+  double neighbours = 0;  ///< broadphase neighbour search
+  double perceive = 0;    ///< the demand source
+  double fly = 0;         ///< flight model and applying forces and torques
+  double total() const { return wrap + gather + neighbours + perceive + fly; }
+};
+
 /// What the flock computed for one bird in the last substep.
 struct BirdTelemetry {
   FlightOutput flight;                      ///< forces, torque, commanded attitude
@@ -39,10 +50,15 @@ struct BirdTelemetry {
 /// - When: once per substep, in the world's internal *pre-tick* callback, i.e. at the start of
 ///   btDiscreteDynamicsWorld::internalSingleStepSimulation, before motion prediction, collision
 ///   detection and the constraint solver. Forces applied there act in the same substep.
-/// - Reads: each bird's centre-of-mass position, linear and angular velocity and orientation.
-/// - Writes: each bird's accumulated force and torque only (clearForces(), applyCentralForce(),
-///   applyTorque()). It never sets a velocity or a transform, never touches the caller's bodies,
-///   the broadphase or the world's gravity.
+/// - Order: wrap (if a periodic box is set), gather, neighbours (if enabled), perceive (the
+///   demand source), fly and apply.
+/// - Reads: each bird's centre-of-mass position, linear and angular velocity and orientation;
+///   the broadphase (read-only aabbTest queries, see BroadphaseNeighbourSearch).
+/// - Writes: each bird's accumulated force and torque (clearForces(), applyCentralForce(),
+///   applyTorque()). It never sets a velocity or an orientation. The one position write is the
+///   periodic wrap: a bird outside a wrapped face is moved by exactly one box length (velocity
+///   and orientation kept) and its broadphase AABB updated (updateSingleAabb), before any query.
+///   It never touches the caller's bodies or the world's gravity.
 /// - Gravity: birds carry BT_DISABLE_WORLD_GRAVITY and zero body gravity; their weight m g is
 ///   applied by the controller each substep, so any world gravity the caller uses for their own
 ///   bodies is left alone. Forces applied to a bird from outside the flock are cleared.
@@ -50,8 +66,10 @@ struct BirdTelemetry {
 ///   and still runs, first, and the world user info pointer is left as the caller set it (so a
 ///   caller's post-tick callback still sees its own pointer). Several flocks may share a world.
 ///   Installing a new pre-tick callback *after* constructing a Flock replaces the flock's hook.
-/// - Threads: everything runs on the thread that calls stepSimulation(). Do not add or remove
-///   birds, or destroy the flock, while the world is stepping.
+/// - Threads: the hook runs on the thread that calls stepSimulation(); the gather, neighbour,
+///   fly and apply loops fan out over setThreads() OpenMP threads, each bird on one thread, so
+///   results do not depend on the thread count. Do not add or remove birds, or destroy the
+///   flock, while the world is stepping. The step allocates nothing.
 class Flock {
  public:
   /// Attaches to `world` (which must outlive the flock) with one species' `params`. `wind` is
@@ -77,6 +95,19 @@ class Flock {
   /// Sets where turn demands come from (not owned; must outlive its use). Null means no demand:
   /// every bird flies level and straight.
   void setDemandSource(TurnDemandSource* source) { source_ = source; }
+  /// Turns on the broadphase neighbour search of every substep (its results reach the demand
+  /// source through SubstepView::neighbours). Throws std::invalid_argument for bad params.
+  void enableNeighbourSearch(const NeighbourParams& params);
+  /// Sets the horizontal wrap-around (also used by the neighbour search). Set-up only.
+  void setPeriodicBox(const PeriodicBox& box);
+  const PeriodicBox& periodicBox() const { return box_; }
+  /// The neighbours found in the last substep (empty before the first, or without a search).
+  const Neighbourhood& neighbourhood() const { return neighbourhood_; }
+  /// Threads for the per-bird loops (>= 1).
+  void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  int threads() const { return threads_; }
+  /// Wall time spent per stage so far.
+  const StageTimes& stageTimes() const { return times_; }
   const FlightModel& model() const { return model_; }
   const Vec3& wind() const { return wind_; }
 
@@ -99,6 +130,11 @@ class Flock {
   std::vector<TurnDemand> demands_;
   std::vector<BirdTelemetry> telemetry_;
   TurnDemandSource* source_ = nullptr;
+  PeriodicBox box_;
+  std::unique_ptr<BroadphaseNeighbourSearch> search_;
+  Neighbourhood neighbourhood_;
+  int threads_ = 1;
+  StageTimes times_;
   long substeps_ = 0;
   double time_ = 0.0;
 };

@@ -6,24 +6,34 @@
 
 #include "flock2/bullet/flock_snapshot.hpp"
 #include "flock2/flight/attitude_controller.hpp"
+#include "flock2/neighbours/neighbourhood.hpp"
 
 namespace flock2 {
+
+/// What a demand source may read in one substep.
+struct SubstepView {
+  const FlockSnapshot& snapshot;        ///< bird states at the start of the substep
+  const Neighbourhood* neighbours;      ///< this substep's neighbours; null without a search
+  double time;                          ///< simulated time at the start of the substep [s]
+  double dt;                            ///< substep length [s]
+  int threads;                          ///< threads the source may use for its own loops
+};
 
 /// Computes every bird's turn demand for one substep.
 ///
 /// Contract: Flock calls computeDemands() once per Bullet substep, from inside the world's
-/// pre-tick callback, on the thread that called stepSimulation(), after it has gathered
-/// `snapshot` (the state at the start of the substep) and before it computes any force. The
-/// implementation must write demands[i] for every bird i < snapshot.size(), may read the
-/// snapshot and its own members, and must not call into Bullet or change the flock.
+/// pre-tick callback, on the thread that called stepSimulation(), after it has gathered the
+/// snapshot (the state at the start of the substep) and searched neighbours, and before it
+/// computes any force. The implementation must write demands[i] for every bird
+/// i < view.snapshot.size() from the view alone (synchronous update: the result must not
+/// depend on bird order or thread count), may keep its own per-bird telemetry, and must not
+/// call into Bullet or change the flock.
 class TurnDemandSource {
  public:
   virtual ~TurnDemandSource() = default;
 
-  /// Fills `demands` (one per bird, same order as the snapshot). `time` is the simulated time at
-  /// the start of the substep [s], `dt` the substep length [s].
-  virtual void computeDemands(const FlockSnapshot& snapshot, double time, double dt,
-                              std::span<TurnDemand> demands) = 0;
+  /// Fills `demands` (one per bird, same order as the snapshot).
+  virtual void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) = 0;
 };
 
 /// Steers each bird toward a target heading in the horizontal plane: the demand is `gain` times
@@ -42,8 +52,7 @@ class HeadingHold final : public TurnDemandSource {
   /// The target heading of `bird` [rad], or NaN before it is set or first seen.
   double target(std::size_t bird) const;
 
-  void computeDemands(const FlockSnapshot& snapshot, double time, double dt,
-                      std::span<TurnDemand> demands) override;
+  void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
 
  private:
   double gain_;

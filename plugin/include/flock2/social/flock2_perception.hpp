@@ -1,0 +1,49 @@
+#pragma once
+// The Flock2 model's perception: neighbours -> social terms -> one turn demand per bird.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "flock2/bullet/turn_demand_source.hpp"
+#include "flock2/neighbours/periodic_box.hpp"
+#include "flock2/social/social_params.hpp"
+
+namespace flock2 {
+
+/// Where the ground and the ceiling are, for the altitude bands [m, world y].
+struct AltitudeLimits {
+  double ground = 0.0;
+  double ceiling = 150.0;
+};
+
+/// Sums, per bird, avoidance (nearest visible bird), alignment and cohesion (its k nearest
+/// visible birds), the peripheral boundary term toward the flock centroid, and the ground and
+/// ceiling bands (DESIGN.md 4.2). Needs the flock's neighbour search. The flock centroid is the
+/// mean position of all birds, on wrapped axes the circular mean, recomputed every substep.
+class Flock2Perception final : public TurnDemandSource {
+ public:
+  Flock2Perception(const SocialParams& params, const PeriodicBox& box, const AltitudeLimits& limits);
+
+  void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
+
+  /// 1 for each bird the boundary term acted on in the last substep (n_i < B), else 0.
+  std::span<const std::uint8_t> boundaryActive() const { return boundary_active_; }
+  /// The flock centroid C of the last substep [m].
+  const Vec3& centroid() const { return centroid_; }
+  const SocialParams& params() const { return params_; }
+
+ private:
+  SocialParams params_;
+  PeriodicBox box_;
+  AltitudeLimits limits_;
+  std::vector<std::uint8_t> boundary_active_;
+  Vec3 centroid_ = Vec3::Zero();
+};
+
+/// Centroid of `positions` [m]: the arithmetic mean, except along wrapped axes of `box`, where
+/// it is the circular mean (the point whose periodic images are nearest on average). Summed in
+/// index order, so it is the same on any thread count.
+Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box);
+
+}  // namespace flock2

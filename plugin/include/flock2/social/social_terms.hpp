@@ -1,0 +1,47 @@
+#pragma once
+// The paper's social orientation terms as pure functions (sections 2.4-2.6, eqs. 3-15).
+
+#include "flock2/flight/attitude_controller.hpp"
+#include "flock2/flight/body_state.hpp"
+
+namespace flock2 {
+
+/// Yaw and pitch [rad] of a direction given in the bird's local frame (x forward, y up, z
+/// right): yaw = atan2(z, x), pitch = asin(y / |d|) with the argument clamped to [-1, 1]
+/// (paper Fig. 2). The zero vector gives (0, 0).
+TurnDemand yawPitchOf(const Vec3& local_direction);
+
+/// Yaw and pitch of a world direction seen from a bird with orientation `q` (d Q^-1).
+TurnDemand seenFrom(const Quat& q, const Vec3& world_direction);
+
+/// Avoidance (eqs. 3-5): away from the nearest visible bird at world displacement
+/// `to_nearest`, weighted k_avoid / max(d, floor).
+TurnDemand avoidanceTerm(const Quat& q, const Vec3& to_nearest, double k_avoid, double floor);
+
+/// Alignment (eqs. 6-8): toward the neighbours' mean velocity `mean_velocity`.
+TurnDemand alignmentTerm(const Quat& q, const Vec3& mean_velocity, double k_align);
+
+/// Cohesion (eqs. 9-11): toward the neighbours' centroid, `to_centroid` from the bird.
+TurnDemand cohesionTerm(const Quat& q, const Vec3& to_centroid, double k_cohesion);
+
+/// Strength of the peripheral boundary term (eqs. 12-14): k_bound (B - n_i) / B for n_i < B,
+/// 0 for n_i >= B; full k_bound with no visible bird; 0 when B = 0 (term off).
+double boundaryWeight(int visible, double boundary_size, double k_bound);
+
+/// Peripheral boundary term: toward the flock centroid, `to_flock_centroid` from the bird.
+TurnDemand boundaryTerm(const Quat& q, const Vec3& to_flock_centroid, int visible,
+                        double boundary_size, double k_bound);
+
+/// Ground and ceiling bands: a pitch demand about the horizontal (world frame, so it means up
+/// or down whatever the bank) of ground_strength (1 - h/band) within `ground_band` above the
+/// ground and -ceiling_strength (1 - h/band) within `ceiling_band` under the ceiling.
+TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion_direction,
+                        double height_above_ground, double depth_below_ceiling,
+                        double ground_band, double ground_strength, double ceiling_band,
+                        double ceiling_strength);
+
+/// The summed terms on the sphere (eq. 15): the yaw sum wraps into (-pi, pi], the pitch sum is
+/// held to [-pi/2, pi/2].
+TurnDemand onSphere(const TurnDemand& sum);
+
+}  // namespace flock2

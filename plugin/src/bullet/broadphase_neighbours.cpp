@@ -1,0 +1,104 @@
+#include "flock2/bullet/broadphase_neighbours.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "convert.hpp"
+#include "flock2/bullet/flock.hpp"
+
+namespace flock2 {
+namespace {
+
+// Collects the neighbours of one bird from the proxies aabbTest reports.
+struct BirdQuery final : btBroadphaseAabbCallback {
+  const FlockSnapshot* snapshot;
+  const PeriodicBox* box;
+  const void* tag;
+  std::int32_t self;
+  Vec3 position, forward;
+  double radius2, cos_half_fov;
+  int k;
+  std::array<std::int32_t, kMaxNeighbours>* list;
+  std::array<double, kMaxNeighbours> dist2;
+  int count = 0;
+  std::int32_t visible = 0;
+
+  bool process(const btBroadphaseProxy* proxy) override {
+    if (proxy->m_collisionFilterGroup != kBirdGroup) return true;
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    if (object->getUserPointer() != tag) return true;
+    const std::int32_t j = object->getUserIndex();
+    if (j == self) return true;
+    const Vec3 d = box->displacement(position, snapshot->position[j]);
+    const double d2 = d.squaredNorm();
+    if (!isVisible(forward, d, d2, radius2, cos_half_fov)) return true;
+    ++visible;
+    if (k > 0) insertNearest(*list, dist2, count, k, j, d2);
+    return true;
+  }
+};
+
+}  // namespace
+
+BroadphaseNeighbourSearch::BroadphaseNeighbourSearch(btBroadphaseInterface& broadphase,
+                                                     const void* flock_tag,
+                                                     const NeighbourParams& params,
+                                                     const PeriodicBox& box)
+    : broadphase_(broadphase), tag_(flock_tag), params_(params), box_(box) {
+  if (params.neighbours < 0 || params.neighbours > kMaxNeighbours) {
+    throw std::invalid_argument("neighbours must be in [0, 16]");
+  }
+  if (!(params.radius > 0)) throw std::invalid_argument("neighbour radius must be > 0 m");
+  if ((box.wrap_x && box.lengthX() < 2 * params.radius + 1) ||
+      (box.wrap_z && box.lengthZ() < 2 * params.radius + 1)) {
+    throw std::invalid_argument("a wrapped world must be at least 2 R + 1 m long");
+  }
+  radius2_ = params.radius * params.radius;
+  cos_half_fov_ = std::cos(0.5 * params.field_of_view);
+  if (params.field_of_view >= 2 * M_PI) cos_half_fov_ = -1.0;
+}
+
+void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, Neighbourhood& out,
+                                       int threads) const {
+  const std::int64_t n = std::int64_t(s.size());
+  const double r = params_.radius + 1e-3;  // query box half-size [m], a millimetre of slack
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+  for (std::int64_t i = 0; i < n; ++i) {
+    BirdQuery q;
+    q.snapshot = &s;
+    q.box = &box_;
+    q.tag = tag_;
+    q.self = std::int32_t(i);
+    q.position = s.position[i];
+    q.forward = s.orientation[i] * Vec3::UnitX();
+    q.radius2 = radius2_;
+    q.cos_half_fov = cos_half_fov_;
+    q.k = params_.neighbours;
+    q.list = &out.nearest[i];
+    // The box around the bird and, near wrapped faces, its periodic images.
+    const Vec3& p = q.position;
+    double shifts_x[2] = {0, 0}, shifts_z[2] = {0, 0};
+    int nx = 1, nz = 1;
+    if (box_.wrap_x) {
+      if (p.x() - r < box_.min.x()) shifts_x[nx++] = box_.lengthX();
+      else if (p.x() + r > box_.max.x()) shifts_x[nx++] = -box_.lengthX();
+    }
+    if (box_.wrap_z) {
+      if (p.z() - r < box_.min.z()) shifts_z[nz++] = box_.lengthZ();
+      else if (p.z() + r > box_.max.z()) shifts_z[nz++] = -box_.lengthZ();
+    }
+    for (int a = 0; a < nx; ++a) {
+      for (int b = 0; b < nz; ++b) {
+        const Vec3 c = p + Vec3(shifts_x[a], 0, shifts_z[b]);
+        broadphase_.aabbTest(detail::toBullet(c - Vec3::Constant(r)),
+                             detail::toBullet(c + Vec3::Constant(r)), q);
+      }
+    }
+    out.count[i] = std::int8_t(q.count);
+    out.visible[i] = q.visible;
+  }
+}
+
+}  // namespace flock2

@@ -1,0 +1,86 @@
+#include "flock2/social/flock2_perception.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+#include "flock2/social/social_terms.hpp"
+
+namespace flock2 {
+
+Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox& box,
+                                   const AltitudeLimits& limits)
+    : params_(params), box_(box), limits_(limits) {}
+
+Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
+  if (positions.empty()) return Vec3::Zero();
+  const double two_pi = 2.0 * std::numbers::pi;
+  Vec3 sum = Vec3::Zero();
+  double cx = 0, sx = 0, cz = 0, sz = 0;
+  for (const Vec3& p : positions) {
+    sum += p;
+    if (box.wrap_x) {
+      const double a = two_pi * (p.x() - box.min.x()) / box.lengthX();
+      cx += std::cos(a), sx += std::sin(a);
+    }
+    if (box.wrap_z) {
+      const double a = two_pi * (p.z() - box.min.z()) / box.lengthZ();
+      cz += std::cos(a), sz += std::sin(a);
+    }
+  }
+  Vec3 c = sum / double(positions.size());
+  auto circular = [&](double cs, double sn, double lo, double len) {
+    double a = std::atan2(sn, cs);
+    if (a < 0) a += two_pi;
+    return lo + len * a / two_pi;
+  };
+  if (box.wrap_x) c.x() = circular(cx, sx, box.min.x(), box.lengthX());
+  if (box.wrap_z) c.z() = circular(cz, sz, box.min.z(), box.lengthZ());
+  return c;
+}
+
+void Flock2Perception::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
+  assert(view.neighbours && "Flock2Perception needs the flock's neighbour search");
+  const FlockSnapshot& s = view.snapshot;
+  const Neighbourhood& nb = *view.neighbours;
+  const std::int64_t n = std::int64_t(s.size());
+  if (boundary_active_.size() != s.size()) boundary_active_.assign(s.size(), 0);  // set-up
+  centroid_ = flockCentroid(s.position, box_);
+  const SocialParams& p = params_;
+
+#pragma omp parallel for num_threads(view.threads) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Quat& q = s.orientation[i];
+    const Vec3& pos = s.position[i];
+    const BodyFrame frame = BodyFrame::of(q);
+    const double speed = s.velocity[i].norm();
+    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    TurnDemand sum;
+    auto add = [&sum](const TurnDemand& t) {
+      sum.yaw += t.yaw;
+      sum.pitch += t.pitch;
+    };
+    const int k = nb.count[i];
+    if (k > 0) {
+      const auto& list = nb.nearest[i];
+      add(avoidanceTerm(q, box_.displacement(pos, s.position[list[0]]), p.avoid, p.avoid_floor));
+      Vec3 mean_velocity = Vec3::Zero(), mean_offset = Vec3::Zero();
+      for (int m = 0; m < k; ++m) {
+        mean_velocity += s.velocity[list[m]];
+        mean_offset += box_.displacement(pos, s.position[list[m]]);
+      }
+      add(alignmentTerm(q, mean_velocity / k, p.align));
+      add(cohesionTerm(q, mean_offset / k, p.cohesion));
+    }
+    const int visible = nb.visible[i];
+    const TurnDemand bound =
+        boundaryTerm(q, box_.displacement(pos, centroid_), visible, p.boundary_size, p.boundary);
+    boundary_active_[i] = boundaryWeight(visible, p.boundary_size, p.boundary) > 0 ? 1 : 0;
+    add(bound);
+    add(altitudeTerm(frame, motion, pos.y() - limits_.ground, limits_.ceiling - pos.y(),
+                     p.ground_band, p.ground_strength, p.ceiling_band, p.ceiling_strength));
+    demands[i] = onSphere(sum);
+  }
+}
+
+}  // namespace flock2

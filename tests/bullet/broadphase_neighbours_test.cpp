@@ -1,0 +1,115 @@
+// The broadphase search against a brute-force reference (issue 3, deliverable 1).
+#include "flock2/bullet/broadphase_neighbours.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "bullet/test_world.hpp"
+#include "flock2/bullet/flock.hpp"
+
+namespace flock2 {
+namespace {
+
+// Every pair, the same visibility rule, then a full sort by (d^2, index).
+Neighbourhood bruteForce(const FlockSnapshot& s, const NeighbourParams& p, const PeriodicBox& box) {
+  Neighbourhood out;
+  out.resize(s.size());
+  const double c = p.field_of_view >= 2 * M_PI ? -1.0 : std::cos(0.5 * p.field_of_view);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 f = s.orientation[i] * Vec3::UnitX();
+    std::vector<std::pair<double, int>> seen;
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      if (j == i) continue;
+      const Vec3 d = box.displacement(s.position[i], s.position[j]);
+      if (isVisible(f, d, d.squaredNorm(), p.radius * p.radius, c)) {
+        seen.emplace_back(d.squaredNorm(), int(j));
+      }
+    }
+    std::sort(seen.begin(), seen.end());
+    out.visible[i] = int(seen.size());
+    out.count[i] = std::int8_t(std::min<std::size_t>(seen.size(), p.neighbours));
+    for (int m = 0; m < out.count[i]; ++m) out.nearest[i][m] = seen[m].second;
+  }
+  return out;
+}
+
+void expectSame(const Neighbourhood& a, const Neighbourhood& b, int& compared_links) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.visible[i], b.visible[i]) << "bird " << i;
+    ASSERT_EQ(a.count[i], b.count[i]) << "bird " << i;
+    for (int m = 0; m < a.count[i]; ++m) ASSERT_EQ(a.nearest[i][m], b.nearest[i][m]) << i;
+    compared_links += a.count[i];
+  }
+}
+
+TEST(BroadphaseNeighbours, AgreesExactlyWithBruteForceIncludingSeamsAndTheRadius) {
+  PeriodicBox box;
+  box.min = Vec3(-30, 0, -30);
+  box.max = Vec3(30, 60, 30);
+  box.wrap_x = box.wrap_z = true;
+  NeighbourParams params;  // 7 neighbours, R = 10 m, fov 290 degrees
+  for (int threads : {1, 2}) {
+    testing::TestWorld w;
+    Flock flock(w.world, FlightParams{});
+    flock.setPeriodicBox(box);
+    flock.enableNeighbourSearch(params);
+    flock.setThreads(threads);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto random_velocity = [&] {
+      Vec3 v(u(rng), 0.3 * u(rng), u(rng));
+      return Vec3(10 * v.normalized());
+    };
+    for (int i = 0; i < 1500; ++i) {
+      flock.addBird({Vec3(30 * u(rng), 30 + 28 * u(rng), 30 * u(rng)), random_velocity()});
+    }
+    // Birds on both sides of the seams, a corner, and pairs exactly R apart (also across a seam).
+    const Vec3 east(10, 0, 0);
+    flock.addBird({Vec3(29.999, 20, 0), east});
+    flock.addBird({Vec3(-29.999, 20, 0.5), east});
+    flock.addBird({Vec3(29.5, 40, 29.5), east});
+    flock.addBird({Vec3(-29.5, 40, -29.5), east});
+    flock.addBird({Vec3(0, 10, 0), east});
+    flock.addBird({Vec3(10, 10, 0), east});    // exactly R ahead
+    flock.addBird({Vec3(-25, 50, 0), -east});  // exactly R across the x seam from the next
+    flock.addBird({Vec3(25, 50, 0), east});
+    int links = 0;
+    for (int step = 0; step < 5; ++step) {
+      w.world.stepSimulation(0.005f, 1, 0.005f);
+      const FlockSnapshot& s = flock.snapshot();
+      if (step == 0) {  // the first search really has pairs exactly R apart
+        ASSERT_EQ(box.displacement(s.position[1504], s.position[1505]).squaredNorm(), 100.0);
+        ASSERT_EQ(box.displacement(s.position[1507], s.position[1506]).squaredNorm(), 100.0);
+      }
+      expectSame(flock.neighbourhood(), bruteForce(s, params, box), links);
+    }
+    EXPECT_GT(links, 5 * 1500 * 3);  // the configurations are dense enough to matter
+  }
+}
+
+TEST(BroadphaseNeighbours, OtherFlocksAndStaticBodiesAreNotNeighbours) {
+  testing::TestWorld w;
+  btBoxShape ground_shape(btVector3(50, 1, 50));
+  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &ground_shape));
+  ground.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 9, 0)));
+  w.world.addRigidBody(&ground);
+  Flock a(w.world, FlightParams{}), b(w.world, FlightParams{});
+  a.enableNeighbourSearch({});
+  b.enableNeighbourSearch({});
+  a.addBird({Vec3(0, 10, 0), Vec3(10, 0, 0)});
+  b.addBird({Vec3(2, 10, 0), Vec3(10, 0, 0)});
+  a.addBird({Vec3(4, 10, 0), Vec3(10, 0, 0)});
+  w.world.stepSimulation(0.005f, 1, 0.005f);
+  EXPECT_EQ(a.neighbourhood().visible[0], 1);
+  EXPECT_EQ(a.neighbourhood().nearest[0][0], 1);
+  EXPECT_EQ(b.neighbourhood().visible[0], 0);
+  w.world.removeRigidBody(&ground);
+}
+
+}  // namespace
+}  // namespace flock2
