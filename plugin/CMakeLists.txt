@@ -8,6 +8,12 @@ add_library(flock2
   src/flight/flight_step.cpp
   src/social/social_terms.cpp
   src/social/flock2_perception.cpp
+  src/scene/scene.cpp
+  src/scene/scene_loader.cpp
+  src/scene/scene_world.cpp
+  src/analysis/flock_metrics.cpp
+  src/io/csv_writer.cpp
+  src/run/scene_run.cpp
   src/bullet/broadphase_neighbours.cpp
   src/bullet/tick_hook.cpp
   src/bullet/flock.cpp
@@ -18,7 +24,8 @@ target_include_directories(flock2 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

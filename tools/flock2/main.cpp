@@ -6,6 +6,7 @@
 #include <string>
 
 #include "demo.hpp"
+#include "run_command.hpp"
 #include "flock2/version.hpp"
 
 int main(int argc, char** argv) {
@@ -26,12 +27,28 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 
+  flock2::cli::RunCommandOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene headless and write its time series, "
+                                                "final state and resolved scene");
+  run_cmd->add_option("scene", run.scene, "Scene file (TOML)")->required();
+  run_cmd->add_option("--set", run.sets,
+                      "Override a scene key, e.g. --set social.boundary=0 --set flock.0.count=500")
+      ->take_all();
+  run_cmd->add_option("--seed", run.seed, "Random seed (overrides [simulation] seed)")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--out", run.out, "Output folder (default out/<scene name>)");
+  run_cmd->add_option("--threads", run.threads, "Threads (default: all cores); outputs do not "
+                                                "depend on it")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   if (*demo_cmd) return flock2::cli::runDemo(demo);
+  if (*run_cmd) return flock2::cli::runCommand(run);
   std::printf("%s", app.help().c_str());
   return 0;
 }

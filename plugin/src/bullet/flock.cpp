@@ -70,6 +70,17 @@ void Flock::setPeriodicBox(const PeriodicBox& box) {
   if (search_) enableNeighbourSearch(search_->params());
 }
 
+void Flock::readState(FlockSnapshot& out) const {
+  if (out.size() != bodies_.size()) out.resize(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const btRigidBody& b = *bodies_[i];
+    out.position[i] = detail::toEigen(b.getCenterOfMassPosition());
+    out.velocity[i] = detail::toEigen(b.getLinearVelocity());
+    out.orientation[i] = detail::toEigen(b.getOrientation()).normalized();
+    out.angular_velocity[i] = detail::toEigen(b.getAngularVelocity());
+  }
+}
+
 void Flock::onSubstep(void* self, float dt) { static_cast<Flock*>(self)->substep(double(dt)); }
 
 namespace {

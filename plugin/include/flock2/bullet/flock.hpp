@@ -89,6 +89,9 @@ class Flock {
   const btRigidBody& body(std::size_t i) const { return *bodies_[i]; }
   /// The bird states gathered at the start of the last substep.
   const FlockSnapshot& snapshot() const { return snapshot_; }
+  /// Reads the birds' current states from their bodies into `out` (resized on first use), for
+  /// measuring between steps. Not for use while the world steps.
+  void readState(FlockSnapshot& out) const;
   /// What the flock applied to bird `i` in the last substep.
   const BirdTelemetry& telemetry(std::size_t i) const { return telemetry_[i]; }
 

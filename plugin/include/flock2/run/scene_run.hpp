@@ -1,0 +1,49 @@
+#pragma once
+// Running a scene headless from start to end, writing its outputs.
+
+#include <filesystem>
+#include <functional>
+
+#include "flock2/analysis/flock_metrics.hpp"
+#include "flock2/bullet/flock.hpp"
+#include "flock2/scene/scene.hpp"
+
+namespace flock2 {
+
+/// How far a run has got (for progress lines).
+struct RunProgress {
+  double time = 0;          ///< simulated time reached [s]
+  double duration = 0;      ///< simulated time of the whole run [s]
+  double wall_seconds = 0;  ///< elapsed wall time [s]
+};
+
+/// Options of runScene().
+struct RunOptions {
+  std::filesystem::path out_dir;  ///< created if missing; outputs are written into it
+  int threads = 1;                ///< flock threads; the outputs do not depend on it
+  /// Called about once per wall second and at the end (may be empty).
+  std::function<void(const RunProgress&)> progress;
+};
+
+/// What a finished run measured.
+struct RunResult {
+  long steps = 0;
+  double wall_seconds = 0;
+  double step_seconds = 0;  ///< wall time inside stepSimulation() [s], flock stages included
+  StageTimes stages;        ///< the flock's share of step_seconds, by stage
+  FlockMetrics last;        ///< the metrics of the last time-series row
+};
+
+/// The columns of series.csv, in order.
+const std::vector<std::string>& seriesColumns();
+
+/// Runs `scene` in a world of its own (dbvt broadphase, sequential solver) at dt for its
+/// duration, one substep per step, writing into options.out_dir:
+/// - scene.toml: the resolved scene (every default filled, seed, program version);
+/// - series.csv: seriesColumns() every output.series_interval, from t = 0;
+/// - final_state.csv: every bird at the end (if output.final_state);
+/// - trajectory.csv: every bird every output.trajectory_every steps (if > 0).
+/// Throws std::runtime_error if an output cannot be written.
+RunResult runScene(const Scene& scene, const RunOptions& options);
+
+}  // namespace flock2

@@ -1,0 +1,83 @@
+#pragma once
+// A scene: everything an experiment is, as written in its TOML file with defaults filled in.
+// This is the description; runtime parameter sets (FlightParams, NeighbourParams, ...) are
+// built from it once. Angles are kept in degrees as written, so a resolved scene reproduces a
+// run bit for bit.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "flock2/flight/flight_params.hpp"
+#include "flock2/neighbours/neighbourhood.hpp"
+#include "flock2/neighbours/periodic_box.hpp"
+#include "flock2/social/flock2_perception.hpp"
+#include "flock2/social/social_params.hpp"
+
+namespace flock2 {
+
+/// [simulation]: time stepping and the random seed.
+struct SimulationSettings {
+  double dt = 0.005;          ///< substep [s], Appendix A (5 ms)
+  double duration = 60.0;     ///< simulated time [s]
+  double settle_time = 5.0;   ///< time before measurements count [s], Appendix A
+  std::uint64_t seed = 1;     ///< random seed of the spawns
+  std::string model = "flock2";  ///< "flock2" (the Reynolds baseline arrives with issue 4)
+};
+
+/// [world]: bounds, wrap-around, air and ground.
+struct WorldSettings {
+  Vec3 min{-100.0, 0.0, -100.0};  ///< bounds [m]; paper section 3: a 200 m region
+  Vec3 max{100.0, 150.0, 100.0};  ///< bounds [m]; max.y is the ceiling
+  bool wrap = true;               ///< horizontal wrap-around in x and z, paper section 3
+  Vec3 wind = Vec3::Zero();       ///< uniform wind [m/s]
+  bool ground = true;             ///< a finite static ground box under the bounds
+  double ground_height = 0.0;     ///< [m], world y of the ground surface
+};
+
+/// One [[flock]] entry: where a group of birds starts and how it flies off.
+struct FlockSpawn {
+  std::int64_t count = 1000;      ///< birds
+  std::string shape = "ball";     ///< "ball" (uniform in a sphere) or "box" (uniform in a box)
+  Vec3 center{0.0, 75.0, 0.0};    ///< [m]
+  double radius = 30.0;           ///< ball radius [m]
+  Vec3 size{60.0, 30.0, 60.0};    ///< box edge lengths [m]
+  double speed = 10.0;            ///< initial speed [m/s], v_init Appendix A; velocity level
+  double heading = 0.0;           ///< mean initial heading [deg], 0 = +x, 90 = +z
+  double heading_spread = 0.0;    ///< headings uniform in heading +- spread/2 [deg]
+};
+
+/// [output]: what a run records.
+struct OutputSettings {
+  double series_interval = 0.1;    ///< time-series row interval [s]
+  bool final_state = true;         ///< write every bird's final state
+  std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
+  double cluster_distance = 3.0;   ///< birds this close [m] are linked into one cluster (ours)
+  std::int64_t min_subflock = 10;  ///< clusters of at least this many birds count as sub-flocks
+  double close_distance = 0.2;     ///< nearest neighbour closer than this [m] counts as close
+};
+
+/// A whole scene. Angles in degrees, as in the file.
+struct Scene {
+  std::string source;              ///< the file it came from (for messages), or "" if built
+  SimulationSettings simulation;
+  WorldSettings world;
+  FlightParams flight;             ///< stall_angle unused here: see stall_angle_deg
+  double stall_angle_deg = 15.0;   ///< [flight] stall_angle [deg]
+  SocialParams social;
+  std::int64_t neighbours = 7;     ///< [social] neighbors, N_topo, Appendix A
+  double field_of_view_deg = 290;  ///< [social] fov, full cone [deg], Appendix A
+  double radius = 10.0;            ///< [social] radius R [m], section 3
+  std::vector<FlockSpawn> flocks;
+  OutputSettings output;
+
+  /// Total birds over all [[flock]] entries.
+  std::int64_t birdCount() const;
+  /// Runtime parameter sets, converted once (degrees -> radians).
+  FlightParams flightParams() const;
+  NeighbourParams neighbourParams() const;
+  PeriodicBox periodicBox() const;
+  AltitudeLimits altitudeLimits() const;
+};
+
+}  // namespace flock2

@@ -1,0 +1,141 @@
+#include "flock2/run/scene_run.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "flock2/io/csv_writer.hpp"
+#include "flock2/scene/scene_loader.hpp"
+#include "flock2/scene/scene_world.hpp"
+
+namespace flock2 {
+
+const std::vector<std::string>& seriesColumns() {
+  static const std::vector<std::string> columns = {
+      "time_s",           "mean_speed_mps",      "polarization",     "largest_cluster_fraction",
+      "subflocks",        "mean_nn_distance_m",  "close_fraction",   "isolated_fraction",
+      "extent1_m",        "extent2_m",           "extent3_m",        "extent_ratio_21",
+      "extent_ratio_31",  "boundary_fraction",   "mean_height_m",    "min_height_m"};
+  return columns;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+}  // namespace
+
+RunResult runScene(const Scene& scene, const RunOptions& options) {
+  const auto start = Clock::now();
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec) {
+    throw std::runtime_error(options.out_dir.string() + ": cannot create the output folder (" +
+                             ec.message() + ")");
+  }
+  writeText(options.out_dir / "scene.toml", resolvedSceneToml(scene));
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+  world.setGravity(btVector3(0, btScalar(-scene.flight.gravity), 0));  // birds apply their own
+  std::unique_ptr<SceneInstance> instance = addSceneToWorld(world, scene, options.threads);
+  Flock& flock = instance->flock();
+
+  MetricsParams mp;
+  mp.cluster_distance = scene.output.cluster_distance;
+  mp.min_subflock = int(scene.output.min_subflock);
+  mp.close_distance = scene.output.close_distance;
+  mp.search_radius = scene.radius;
+  FlockMeter meter(mp, scene.periodicBox());
+  CsvWriter series(options.out_dir / "series.csv", seriesColumns());
+  std::optional<CsvWriter> trajectory;
+  if (scene.output.trajectory_every > 0) {
+    trajectory.emplace(options.out_dir / "trajectory.csv",
+                       std::vector<std::string>{"step", "time_s", "bird", "x_m", "y_m", "z_m",
+                                                "vx_mps", "vy_mps", "vz_mps"});
+  }
+
+  const double dt = scene.simulation.dt;
+  const long steps = std::lround(scene.simulation.duration / dt);
+  const long series_every = std::max(1L, std::lround(scene.output.series_interval / dt));
+  FlockSnapshot state;
+  RunResult result;
+  auto record = [&](long step) {
+    flock.readState(state);
+    const bool perceived = step > 0;
+    result.last = meter.measure(state, perceived ? instance->perception().boundaryActive()
+                                                 : std::span<const std::uint8_t>{});
+    const FlockMetrics& m = result.last;
+    series.row({step * dt, m.mean_speed, m.polarization, m.largest_cluster_fraction,
+                double(m.subflocks), m.mean_nn_distance, m.close_fraction, m.isolated_fraction,
+                m.extent[0], m.extent[1], m.extent[2], m.ratio21(), m.ratio31(),
+                m.boundary_fraction, m.mean_height, m.min_height});
+    series.flush();
+  };
+  auto recordTrajectory = [&](long step) {
+    flock.readState(state);
+    for (std::size_t i = 0; i < state.size(); ++i) {
+      const Vec3& p = state.position[i];
+      const Vec3& v = state.velocity[i];
+      trajectory->row({double(step), step * dt, double(i), p.x(), p.y(), p.z(), v.x(), v.y(), v.z()});
+    }
+  };
+
+  record(0);
+  if (trajectory) recordTrajectory(0);
+  auto last_progress = Clock::now();
+  for (long step = 1; step <= steps; ++step) {
+    const auto t0 = Clock::now();
+    world.stepSimulation(btScalar(dt), 1, btScalar(dt));
+    result.step_seconds += seconds(t0);
+    if (step % series_every == 0) record(step);
+    if (trajectory && step % scene.output.trajectory_every == 0) recordTrajectory(step);
+    if (options.progress && seconds(last_progress) >= 1.0) {
+      options.progress({step * dt, steps * dt, seconds(start)});
+      last_progress = Clock::now();
+    }
+  }
+  if (trajectory) trajectory->flush();
+  if (scene.output.final_state) {
+    flock.readState(state);
+    CsvWriter out(options.out_dir / "final_state.csv",
+                  {"bird", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "qw", "qx", "qy",
+                   "qz", "wx_radps", "wy_radps", "wz_radps", "visible_birds", "boundary_active"});
+    const auto boundary = instance->perception().boundaryActive();
+    const Neighbourhood& nb = flock.neighbourhood();
+    for (std::size_t i = 0; i < state.size(); ++i) {
+      const Vec3& p = state.position[i];
+      const Vec3& v = state.velocity[i];
+      const Quat& q = state.orientation[i];
+      const Vec3& w = state.angular_velocity[i];
+      out.row({double(i), p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), q.w(), q.x(), q.y(), q.z(),
+               w.x(), w.y(), w.z(), nb.size() ? double(nb.visible[i]) : 0.0,
+               boundary.empty() ? 0.0 : double(boundary[i])});
+    }
+  }
+  result.steps = steps;
+  result.stages = flock.stageTimes();
+  result.wall_seconds = seconds(start);
+  if (options.progress) options.progress({steps * dt, steps * dt, result.wall_seconds});
+  return result;
+}
+
+}  // namespace flock2

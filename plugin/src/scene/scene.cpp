@@ -1,0 +1,42 @@
+#include "flock2/scene/scene.hpp"
+
+#include <numbers>
+
+namespace flock2 {
+namespace {
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+}
+
+std::int64_t Scene::birdCount() const {
+  std::int64_t n = 0;
+  for (const FlockSpawn& f : flocks) n += f.count;
+  return n;
+}
+
+FlightParams Scene::flightParams() const {
+  FlightParams p = flight;
+  p.stall_angle = stall_angle_deg * kRadPerDeg;
+  return p;
+}
+
+NeighbourParams Scene::neighbourParams() const {
+  NeighbourParams p;
+  p.neighbours = int(neighbours);
+  p.radius = radius;
+  p.field_of_view = field_of_view_deg * kRadPerDeg;
+  return p;
+}
+
+PeriodicBox Scene::periodicBox() const {
+  PeriodicBox b;
+  b.min = world.min;
+  b.max = world.max;
+  b.wrap_x = b.wrap_z = world.wrap;
+  return b;
+}
+
+AltitudeLimits Scene::altitudeLimits() const {
+  return {world.ground ? world.ground_height : world.min.y(), world.max.y()};
+}
+
+}  // namespace flock2

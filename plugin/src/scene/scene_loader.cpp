@@ -1,0 +1,606 @@
+#include "flock2/scene/scene_loader.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <system_error>
+
+#include "flock2/flight/flight_model.hpp"
+#include "flock2/version.hpp"
+
+namespace flock2 {
+
+SceneError::SceneError(std::vector<std::string> messages)
+    : std::runtime_error([&] {
+        std::string all;
+        for (const std::string& m : messages) all += (all.empty() ? "" : "\n") + m;
+        return all;
+      }()),
+      messages_(std::move(messages)) {}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Paper symbols users may reach for, mapped to this project's key names (for did-you-mean).
+const std::map<std::string, std::string> kAliases = {
+    {"k_avoid", "avoid"},         {"k_align", "align"},          {"k_cohes", "cohesion"},
+    {"k_coh", "cohesion"},        {"k_cohesion", "cohesion"},    {"k_bound", "boundary"},
+    {"b", "boundary_size"},       {"n_topo", "neighbors"},       {"neighbours", "neighbors"},
+    {"k_r", "reaction_time"},     {"reaction_speed", "reaction_time"},
+    {"k_s", "dynamic_stability"}, {"k_power", "thrust"},         {"power", "thrust"},
+    {"v_min", "min_speed"},       {"v_max", "max_speed"},        {"c_l", "lift_coefficient"},
+    {"c_d", "drag_coefficient"},  {"rho", "air_density"},        {"field_of_view", "fov"},
+    {"t_start", "settle_time"},   {"t_sim", "duration"},         {"num_birds", "count"},
+    {"flocks", "flock"},
+};
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// The closest known key, if it is close enough to be a plausible typo (or a paper alias).
+std::string suggestion(const std::string& key, const std::vector<std::string>& known) {
+  const auto alias = kAliases.find(lower(key));
+  if (alias != kAliases.end() &&
+      std::find(known.begin(), known.end(), alias->second) != known.end()) {
+    return alias->second;
+  }
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
+  for (const std::string& k : known) {
+    const std::size_t d = editDistance(lower(key), k);
+    if (d < best_d) best_d = d, best = k;
+  }
+  return best;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  // The shortest form that reads back to the same double.
+  for (int precision = 1; precision <= 17; ++precision) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
+    if (std::strtod(shorter, nullptr) == v) return shorter;
+  }
+  return buf;
+}
+
+// Collects messages with their source positions.
+struct Context {
+  std::string file;
+  std::vector<std::string> errors;
+
+  std::string where(const toml::source_region& r, const std::string& key_path) const {
+    if (r.begin.line == 0) return "--set " + key_path;
+    const std::string f = r.path ? *r.path : file;
+    return f + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column);
+  }
+  void error(const std::string& w, const std::string& what) { errors.push_back(w + ": " + what); }
+};
+
+// A numeric range with open or closed ends, printable as "[0, 1)".
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+  bool contains(double v) const {
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    return std::string(lo_open ? "(" : "[") + (std::isinf(lo) ? "-inf" : fmt(lo)) + ", " +
+           (std::isinf(hi) ? "inf" : fmt(hi)) + (hi_open ? ")" : "]");
+  }
+};
+Range atLeast(double lo) { return {lo, kInf, false, true}; }
+Range above(double lo) { return {lo, kInf, true, true}; }
+Range between(double lo, double hi) { return {lo, hi, false, false}; }
+
+const char* typeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+std::string shown(const toml::node& n) {
+  std::ostringstream s;
+  if (n.is_table()) return "a table";
+  n.visit([&s](auto&& v) { s << v; });
+  return s.str();
+}
+
+// Reads the keys of one table, checks types and ranges, then reports the keys it did not know.
+class TableReader {
+ public:
+  TableReader(const toml::table* table, std::string section, Context& ctx)
+      : table_(table), section_(std::move(section)), ctx_(ctx) {}
+
+  void number(const char* key, double& out, Range range, const char* unit) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    const auto v = n->value<double>();
+    if (!n->is_number() || !v) return wrong(*n, key, std::string("a number in ") + range.text() + unit);
+    if (!range.contains(*v)) {
+      return ctx_.error(at(*n, key), label(key) + "expected a number in " + range.text() + unit +
+                                         ", got " + shown(*n));
+    }
+    out = *v;
+  }
+  void integer(const char* key, std::int64_t& out, std::int64_t lo, std::int64_t hi,
+               const char* unit) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    const std::string expected = "an integer in [" + std::to_string(lo) + ", " +
+                                 std::to_string(hi) + "]" + unit;
+    if (!n->is_integer()) return wrong(*n, key, expected);
+    const std::int64_t v = *n->value<std::int64_t>();
+    if (v < lo || v > hi) return ctx_.error(at(*n, key), label(key) + "expected " + expected +
+                                                             ", got " + std::to_string(v));
+    out = v;
+  }
+  void boolean(const char* key, bool& out) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (!n->is_boolean()) return wrong(*n, key, "true or false");
+    out = *n->value<bool>();
+  }
+  void choice(const char* key, std::string& out, const std::vector<std::string>& choices) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + ('"' + c + '"');
+    if (!n->is_string()) return wrong(*n, key, "one of " + list);
+    const std::string v = *n->value<std::string>();
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      return ctx_.error(at(*n, key), label(key) + "expected one of " + list + ", got \"" + v + "\"");
+    }
+    out = v;
+  }
+  void vec3(const char* key, Vec3& out, const char* unit) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    const std::string expected = std::string("an array of 3 numbers") + unit;
+    if (!a || a->size() != 3) return wrong(*n, key, expected);
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) {
+      const auto x = a->get(i)->value<double>();
+      if (!a->get(i)->is_number() || !x || !std::isfinite(*x)) return wrong(*n, key, expected);
+      v[i] = *x;
+    }
+    out = v;
+  }
+  // Reports every key of the table that no reader asked for, with a suggestion.
+  void finish() {
+    if (!table_) return;
+    for (auto&& [k, v] : *table_) {
+      const std::string key(k.str());
+      if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
+      std::string msg = label(key.c_str()) + "unknown key";
+      const std::string s = suggestion(key, known_);
+      if (!s.empty()) msg += "; did you mean \"" + s + "\"?";
+      ctx_.error(ctx_.where(k.source(), path(key.c_str())), msg);
+    }
+  }
+  // Where `key` is (or the table, if the key is absent), for combination checks.
+  std::string whereOf(const char* key) const {
+    if (table_) {
+      if (const toml::node* n = table_->get(key)) return at(*n, key);
+      if (table_->source().begin.line) return ctx_.where(table_->source(), section_);
+    }
+    return ctx_.file;
+  }
+  std::string label(const char* key) const { return "[" + section_ + "] " + key + ": "; }
+
+ private:
+  const toml::node* take(const char* key) {
+    known_.emplace_back(key);
+    return table_ ? table_->get(key) : nullptr;
+  }
+  std::string path(const char* key) const { return section_ + "." + key; }
+  std::string at(const toml::node& n, const char* key) const {
+    return ctx_.where(n.source(), path(key));
+  }
+  void wrong(const toml::node& n, const char* key, const std::string& expected) {
+    std::string msg = label(key);
+    msg += "expected ";
+    msg += expected;
+    msg += ", got ";
+    msg += typeName(n);
+    if (!n.is_table() && !n.is_array()) {
+      msg += ' ';
+      msg += shown(n);
+    }
+    ctx_.error(at(n, key), msg);
+  }
+
+  const toml::table* table_;
+  std::string section_;
+  Context& ctx_;
+  std::vector<std::string> known_;
+};
+
+// --set overrides: "a.b.c=value" into the parsed table.
+void applyOverride(toml::table& root, const std::string& text, Context& ctx) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    return ctx.error("--set " + text, "expected key.path=value, e.g. social.boundary=0");
+  }
+  const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  toml::node* node = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (toml::table* t = node->as_table()) {
+      if (!t->contains(parts[i])) t->insert(parts[i], toml::table{});
+      node = t->get(parts[i]);
+    } else if (toml::array* a = node->as_array()) {
+      char* end = nullptr;
+      const long idx = std::strtol(parts[i].c_str(), &end, 10);
+      if (*end || idx < 0 || std::size_t(idx) >= a->size()) {
+        return ctx.error("--set " + text, "\"" + parts[i] + "\" is not an index of the " +
+                                              std::to_string(a->size()) + " entries there");
+      }
+      node = a->get(std::size_t(idx));
+    } else {
+      return ctx.error("--set " + text, "\"" + parts[i] + "\" is not a table");
+    }
+  }
+  toml::table* target = node->as_table();
+  if (!target) return ctx.error("--set " + text, "the key's parent is not a table");
+  // The value in TOML syntax; a bare word is taken as a string (model=flock2).
+  toml::table holder;
+  try {
+    holder = toml::parse("v = " + value);
+    target->insert_or_assign(parts.back(), *holder.get("v"));
+  } catch (const toml::parse_error&) {
+    target->insert_or_assign(parts.back(), value);
+  }
+}
+
+void readFlight(TableReader& r, Scene& s) {
+  FlightParams& f = s.flight;
+  r.number("mass", f.mass, above(0), " kg");
+  r.number("wing_area", f.wing_area, above(0), " m^2");
+  r.number("wing_span", f.wing_span, above(0), " m");
+  Vec3 inertia(f.inertia.roll, f.inertia.yaw, f.inertia.pitch);
+  r.vec3("inertia", inertia, " kg m^2 (roll, yaw, pitch)");
+  f.inertia = {inertia.x(), inertia.y(), inertia.z()};
+  r.number("lift_coefficient", f.lift_coefficient_trim, above(0), "");
+  r.number("drag_coefficient", f.drag_coefficient_trim, above(0), "");
+  r.number("stall_angle", s.stall_angle_deg, {0, 45, true, true}, " degrees");
+  r.number("stall_sharpness", f.stall_sharpness, above(0), " per rad");
+  r.number("usable_lift_fraction", f.usable_lift_fraction, {0, 1, true, false}, "");
+  r.number("thrust", f.thrust, atLeast(0), " N");
+  r.number("min_speed", f.min_speed, atLeast(0), " m/s");
+  r.number("max_speed", f.max_speed, above(0), " m/s");
+  r.number("speed_band_gain", f.speed_band_gain, atLeast(0), " per m/s");
+  r.number("reaction_time", f.reaction_time, above(0), " s");
+  r.number("dynamic_stability", f.dynamic_stability, atLeast(0), "");
+  r.number("attitude_bandwidth", f.attitude_bandwidth, above(0), "");
+  r.number("attitude_damping", f.attitude_damping, above(0), "");
+  r.number("level_gain", f.level_gain, atLeast(0), "");
+}
+
+void readSocial(TableReader& r, Scene& s) {
+  SocialParams& p = s.social;
+  r.number("avoid", p.avoid, atLeast(0), "");
+  r.number("align", p.align, atLeast(0), "");
+  r.number("cohesion", p.cohesion, atLeast(0), "");
+  r.number("boundary", p.boundary, atLeast(0), "");
+  r.number("boundary_size", p.boundary_size, atLeast(0), " birds");
+  r.integer("neighbors", s.neighbours, 0, kMaxNeighbours, " birds");
+  r.number("fov", s.field_of_view_deg, between(0, 360), " degrees");
+  r.number("radius", s.radius, above(0), " m");
+  r.number("avoid_floor", p.avoid_floor, above(0), " m");
+  r.number("ground_band", p.ground_band, atLeast(0), " m");
+  r.number("ground_strength", p.ground_strength, atLeast(0), " rad");
+  r.number("ceiling_band", p.ceiling_band, atLeast(0), " m");
+  r.number("ceiling_strength", p.ceiling_strength, atLeast(0), " rad");
+}
+
+void readSpawn(TableReader& r, FlockSpawn& f) {
+  r.integer("count", f.count, 1, 2'000'000, " birds");
+  r.choice("shape", f.shape, {"ball", "box"});
+  r.vec3("center", f.center, " m");
+  r.number("radius", f.radius, above(0), " m");
+  r.vec3("size", f.size, " m");
+  r.number("speed", f.speed, above(0), " m/s");
+  r.number("heading", f.heading, between(-360, 360), " degrees");
+  r.number("heading_spread", f.heading_spread, between(0, 360), " degrees");
+}
+
+// Checks that need several keys at once.
+void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableReader& world,
+                       TableReader& flight, TableReader& social, TableReader& output,
+                       std::vector<TableReader>& flocks) {
+  const WorldSettings& w = s.world;
+  for (int a = 0; a < 3; ++a) {
+    if (!(w.min[a] < w.max[a])) {
+      ctx.error(world.whereOf("max"), world.label("max") + "every component of max must exceed "
+                                          "min (the bounds are empty along " +
+                                          std::string(1, "xyz"[a]) + ")");
+    }
+  }
+  if (w.wrap && (w.max.x() - w.min.x() < 2 * s.radius + 1 || w.max.z() - w.min.z() < 2 * s.radius + 1)) {
+    ctx.error(world.whereOf("wrap"), world.label("wrap") + "a wrapped world must be at least 2 R + "
+                                         "1 m wide in x and z (R = [social] radius = " +
+                                         fmt(s.radius) + " m); widen the bounds or set wrap = false");
+  }
+  if (w.ground && (w.ground_height < w.min.y() || w.ground_height >= w.max.y())) {
+    ctx.error(world.whereOf("ground_height"), world.label("ground_height") +
+                                                  "must lie in [min.y, max.y) of the bounds");
+  }
+  const SimulationSettings& sm = s.simulation;
+  if (sm.settle_time >= sm.duration) {
+    ctx.error(sim.whereOf("settle_time"), sim.label("settle_time") + "must be shorter than "
+                                              "duration (" + fmt(sm.duration) + " s)");
+  }
+  if (sm.dt > sm.duration) {
+    ctx.error(sim.whereOf("dt"), sim.label("dt") + "must not exceed duration");
+  }
+  if (s.output.series_interval < sm.dt) {
+    ctx.error(output.whereOf("series_interval"),
+              output.label("series_interval") + "must be at least dt (" + fmt(sm.dt) + " s)");
+  }
+  if (s.flight.min_speed >= s.flight.max_speed) {
+    ctx.error(flight.whereOf("min_speed"), flight.label("min_speed") + "must be below max_speed (" +
+                                               fmt(s.flight.max_speed) + " m/s)");
+  } else {
+    try {
+      FlightModel model(s.flightParams());
+    } catch (const std::invalid_argument& e) {
+      ctx.error(flight.whereOf("mass"), std::string("[flight] ") + e.what());
+    }
+  }
+  (void)social;
+  if (s.flocks.empty()) {
+    ctx.error(ctx.file, "a scene needs at least one [[flock]] table (count, shape, center, ...)");
+  }
+  const double floor_y = w.ground ? w.ground_height : w.min.y();
+  for (std::size_t i = 0; i < s.flocks.size(); ++i) {
+    const FlockSpawn& f = s.flocks[i];
+    const Vec3 half = f.shape == "ball" ? Vec3::Constant(f.radius) : Vec3(0.5 * f.size);
+    const Vec3 lo = f.center - half, hi = f.center + half;
+    TableReader& r = flocks[i];
+    if (lo.y() < floor_y || hi.y() > w.max.y()) {
+      ctx.error(r.whereOf("center"), r.label("center") + "the spawn region (y " + fmt(lo.y()) +
+                                         " to " + fmt(hi.y()) + " m) must lie between the ground (" +
+                                         fmt(floor_y) + " m) and the ceiling (" + fmt(w.max.y()) +
+                                         " m)");
+    }
+    if (!w.wrap && (lo.x() < w.min.x() || hi.x() > w.max.x() || lo.z() < w.min.z() ||
+                    hi.z() > w.max.z())) {
+      ctx.error(r.whereOf("center"), r.label("center") + "the spawn region leaves the bounds in x "
+                                         "or z, which only a wrapped world allows");
+    }
+    if (f.shape == "box" && (f.size.minCoeff() <= 0)) {
+      ctx.error(r.whereOf("size"), r.label("size") + "every edge must be > 0 m");
+    }
+  }
+  if (s.birdCount() > 2'000'000) {
+    ctx.error(ctx.file, "more than 2,000,000 birds in all [[flock]] tables");
+  }
+}
+
+Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> overrides) {
+  for (const std::string& o : overrides) applyOverride(root, o, ctx);
+  Scene s;
+  s.source = ctx.file;
+  auto section = [&](const char* name) -> const toml::table* {
+    const toml::node* n = root.get(name);
+    if (n && !n->is_table()) {
+      ctx.error(ctx.where(n->source(), name), std::string("[") + name + "] must be a table, got " +
+                                                  typeName(*n));
+      return nullptr;
+    }
+    return n ? n->as_table() : nullptr;
+  };
+  TableReader sim(section("simulation"), "simulation", ctx);
+  sim.number("dt", s.simulation.dt, {0, 0.1, true, false}, " s");
+  sim.number("duration", s.simulation.duration, above(0), " s");
+  sim.number("settle_time", s.simulation.settle_time, atLeast(0), " s");
+  std::int64_t seed = std::int64_t(s.simulation.seed);
+  sim.integer("seed", seed, 0, std::numeric_limits<std::int64_t>::max(), "");
+  s.simulation.seed = std::uint64_t(seed);
+  sim.choice("model", s.simulation.model, {"flock2"});
+
+  TableReader world(section("world"), "world", ctx);
+  world.vec3("min", s.world.min, " m");
+  world.vec3("max", s.world.max, " m");
+  world.boolean("wrap", s.world.wrap);
+  world.number("air_density", s.flight.air_density, above(0), " kg/m^3");
+  world.number("gravity", s.flight.gravity, above(0), " m/s^2");
+  world.vec3("wind", s.world.wind, " m/s");
+  world.boolean("ground", s.world.ground);
+  world.number("ground_height", s.world.ground_height, {-1e6, 1e6, false, false}, " m");
+
+  TableReader flight(section("flight"), "flight", ctx);
+  readFlight(flight, s);
+  TableReader social(section("social"), "social", ctx);
+  readSocial(social, s);
+  TableReader output(section("output"), "output", ctx);
+  output.number("series_interval", s.output.series_interval, above(0), " s");
+  output.boolean("final_state", s.output.final_state);
+  output.integer("trajectory_every", s.output.trajectory_every, 0, 1'000'000'000, " steps");
+  output.number("cluster_distance", s.output.cluster_distance, above(0), " m");
+  output.integer("min_subflock", s.output.min_subflock, 1, 1'000'000'000, " birds");
+  output.number("close_distance", s.output.close_distance, above(0), " m");
+
+  std::vector<TableReader> flocks;
+  if (const toml::node* n = root.get("flock")) {
+    const toml::array* arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables()) {
+      ctx.error(ctx.where(n->source(), "flock"), "flock must be written [[flock]] (an array of "
+                                                 "tables, one per group of birds)");
+    } else {
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        flocks.emplace_back(arr->get(i)->as_table(), "flock " + std::to_string(i), ctx);
+        s.flocks.emplace_back();
+        readSpawn(flocks.back(), s.flocks.back());
+      }
+    }
+  }
+  const std::vector<std::string> tables = {"simulation", "world", "flight", "social", "output", "flock"};
+  for (auto&& [k, v] : root) {
+    const std::string key(k.str());
+    if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
+    std::string msg = "unknown table or key \"" + key + "\"";
+    const std::string sg = suggestion(key, tables);
+    msg += sg.empty() ? "; expected one of [simulation], [world], [flight], [social], [output], "
+                        "[[flock]]"
+                      : "; did you mean \"" + sg + "\"?";
+    ctx.error(ctx.where(k.source(), key), msg);
+  }
+  for (TableReader* r : {&sim, &world, &flight, &social, &output}) r->finish();
+  for (TableReader& r : flocks) r.finish();
+  if (ctx.errors.empty()) checkCombinations(s, ctx, sim, world, flight, social, output, flocks);
+  if (!ctx.errors.empty()) throw SceneError(ctx.errors);
+  return s;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& name,
+                 std::span<const std::string> overrides) {
+  Context ctx{name, {}};
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw SceneError({ctx.where(e.source(), "") + ": TOML syntax error: " +
+                      std::string(e.description())});
+  }
+  return readScene(root, ctx, overrides);
+}
+
+Scene loadScene(const std::filesystem::path& path, std::span<const std::string> overrides) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw SceneError({name + ": is a folder; expected a scene file (.toml)"});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw SceneError({name + ": cannot open the scene file (" +
+                      std::string(std::filesystem::exists(path, ec) ? "permission denied"
+                                                                    : "no such file") + ")"});
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseScene(buffer.str(), name, overrides);
+}
+
+std::string resolvedSceneToml(const Scene& s) {
+  std::ostringstream o;
+  auto num = [&o](const char* key, double v) { o << key << " = " << fmt(v) << "\n"; };
+  auto integer = [&o](const char* key, std::int64_t v) { o << key << " = " << v << "\n"; };
+  auto boolean = [&o](const char* key, bool v) { o << key << " = " << (v ? "true" : "false") << "\n"; };
+  auto text = [&o](const char* key, const std::string& v) { o << key << " = \"" << v << "\"\n"; };
+  auto vec = [&o](const char* key, const Vec3& v) {
+    o << key << " = [" << fmt(v.x()) << ", " << fmt(v.y()) << ", " << fmt(v.z()) << "]\n";
+  };
+  o << "# Resolved scene written by flock2 " << kVersion << " from " << s.source << "\n"
+    << "# Every key is present with the value the run used; running this file reproduces it.\n\n";
+  o << "[simulation]\n";
+  num("dt", s.simulation.dt);
+  num("duration", s.simulation.duration);
+  num("settle_time", s.simulation.settle_time);
+  integer("seed", std::int64_t(s.simulation.seed));
+  text("model", s.simulation.model);
+  o << "\n[world]\n";
+  vec("min", s.world.min);
+  vec("max", s.world.max);
+  boolean("wrap", s.world.wrap);
+  num("air_density", s.flight.air_density);
+  num("gravity", s.flight.gravity);
+  vec("wind", s.world.wind);
+  boolean("ground", s.world.ground);
+  num("ground_height", s.world.ground_height);
+  const FlightParams& f = s.flight;
+  o << "\n[flight]\n";
+  num("mass", f.mass);
+  num("wing_area", f.wing_area);
+  num("wing_span", f.wing_span);
+  vec("inertia", Vec3(f.inertia.roll, f.inertia.yaw, f.inertia.pitch));
+  num("lift_coefficient", f.lift_coefficient_trim);
+  num("drag_coefficient", f.drag_coefficient_trim);
+  num("stall_angle", s.stall_angle_deg);
+  num("stall_sharpness", f.stall_sharpness);
+  num("usable_lift_fraction", f.usable_lift_fraction);
+  num("thrust", f.thrust);
+  num("min_speed", f.min_speed);
+  num("max_speed", f.max_speed);
+  num("speed_band_gain", f.speed_band_gain);
+  num("reaction_time", f.reaction_time);
+  num("dynamic_stability", f.dynamic_stability);
+  num("attitude_bandwidth", f.attitude_bandwidth);
+  num("attitude_damping", f.attitude_damping);
+  num("level_gain", f.level_gain);
+  const SocialParams& p = s.social;
+  o << "\n[social]\n";
+  num("avoid", p.avoid);
+  num("align", p.align);
+  num("cohesion", p.cohesion);
+  num("boundary", p.boundary);
+  num("boundary_size", p.boundary_size);
+  integer("neighbors", s.neighbours);
+  num("fov", s.field_of_view_deg);
+  num("radius", s.radius);
+  num("avoid_floor", p.avoid_floor);
+  num("ground_band", p.ground_band);
+  num("ground_strength", p.ground_strength);
+  num("ceiling_band", p.ceiling_band);
+  num("ceiling_strength", p.ceiling_strength);
+  for (const FlockSpawn& fl : s.flocks) {
+    o << "\n[[flock]]\n";
+    integer("count", fl.count);
+    text("shape", fl.shape);
+    vec("center", fl.center);
+    num("radius", fl.radius);
+    vec("size", fl.size);
+    num("speed", fl.speed);
+    num("heading", fl.heading);
+    num("heading_spread", fl.heading_spread);
+  }
+  o << "\n[output]\n";
+  num("series_interval", s.output.series_interval);
+  boolean("final_state", s.output.final_state);
+  integer("trajectory_every", s.output.trajectory_every);
+  num("cluster_distance", s.output.cluster_distance);
+  integer("min_subflock", s.output.min_subflock);
+  num("close_distance", s.output.close_distance);
+  return o.str();
+}
+
+}  // namespace flock2

@@ -1,0 +1,71 @@
+#include "run_command.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "flock2/run/scene_run.hpp"
+#include "flock2/scene/scene_loader.hpp"
+
+namespace flock2::cli {
+
+int runCommand(const RunCommandOptions& o) {
+  std::vector<std::string> sets = o.sets;
+  if (o.seed >= 0) sets.push_back("simulation.seed=" + std::to_string(o.seed));
+  Scene scene;
+  try {
+    scene = loadScene(o.scene, sets);
+  } catch (const SceneError& e) {
+    for (const std::string& m : e.messages()) std::fprintf(stderr, "error: %s\n", m.c_str());
+    return 2;
+  }
+  RunOptions run;
+  run.out_dir = o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.scene).stem()
+                              : std::filesystem::path(o.out);
+  run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
+  const bool tty = isatty(fileno(stderr));
+  if (!o.quiet) {
+    run.progress = [tty](const RunProgress& p) {
+      const double frac = p.duration > 0 ? p.time / p.duration : 1.0;
+      const double eta = frac > 0 ? p.wall_seconds * (1 - frac) / frac : 0.0;
+      std::fprintf(stderr, "%srun: t = %.1f / %.1f s (%3.0f%%), %.0f s elapsed, about %.0f s left%s",
+                   tty ? "\r" : "", p.time, p.duration, 100 * frac, p.wall_seconds, eta,
+                   tty ? "   " : "\n");
+      if (tty && frac >= 1.0) std::fputc('\n', stderr);
+    };
+  }
+  std::fprintf(stderr, "run: %s, %lld birds, %.1f s at dt %.4g s, %d threads -> %s\n",
+               o.scene.c_str(), static_cast<long long>(scene.birdCount()),
+               scene.simulation.duration, scene.simulation.dt, run.threads,
+               run.out_dir.string().c_str());
+  try {
+    const RunResult r = runScene(scene, run);
+    const FlockMetrics& m = r.last;
+    std::printf("done: %ld steps in %.1f s wall (%.2f ms per step, %.3g bird-steps/s)\n", r.steps,
+                r.wall_seconds, 1e3 * r.step_seconds / r.steps,
+                double(scene.birdCount()) * r.steps / r.step_seconds);
+    const StageTimes& s = r.stages;
+    const double per = 1e3 / double(r.steps);
+    std::printf("per step: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
+                "gather+wrap %.2f ms\n",
+                per * (r.step_seconds - s.total()), per * s.neighbours, per * s.perceive,
+                per * s.fly, per * (s.gather + s.wrap));
+    std::printf("at t = %.1f s: speed %.2f m/s, polarization %.3f, largest cluster %.3f, "
+                "%d sub-flocks, nn distance %.2f m, extents %.1f x %.1f x %.1f m, "
+                "boundary birds %.3f\n",
+                scene.simulation.duration, m.mean_speed, m.polarization,
+                m.largest_cluster_fraction, m.subflocks, m.mean_nn_distance, m.extent[0],
+                m.extent[1], m.extent[2], m.boundary_fraction);
+    std::printf("outputs: %s/{scene.toml, series.csv%s%s}\n", run.out_dir.string().c_str(),
+                scene.output.final_state ? ", final_state.csv" : "",
+                scene.output.trajectory_every > 0 ? ", trajectory.csv" : "");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace flock2::cli

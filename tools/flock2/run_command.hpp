@@ -1,0 +1,22 @@
+#pragma once
+// `flock2 run SCENE`: run a scene headless and write its outputs.
+
+#include <string>
+#include <vector>
+
+namespace flock2::cli {
+
+/// Options of the run subcommand.
+struct RunCommandOptions {
+  std::string scene;               ///< scene file
+  std::vector<std::string> sets;   ///< --set key=value overrides
+  long long seed = -1;             ///< --seed; -1 keeps the scene's
+  std::string out;                 ///< --out; default out/<scene name>
+  int threads = 0;                 ///< --threads; 0 = all cores
+  bool quiet = false;              ///< no progress line
+};
+
+/// Loads, runs and reports. Returns the exit code: 0 done, 2 bad scene or options, 1 failure.
+int runCommand(const RunCommandOptions& options);
+
+}  // namespace flock2::cli
