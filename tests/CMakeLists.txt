@@ -8,12 +8,16 @@ add_executable(flock2_tests
   flight/attitude_controller_test.cpp
   neighbours/neighbourhood_test.cpp
   social/social_terms_test.cpp
+  scene/scene_loader_test.cpp
+  analysis/flock_metrics_test.cpp
+  run/scene_run_test.cpp
   bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp
   bullet/tick_hook_test.cpp
 )
 target_link_libraries(flock2_tests PRIVATE flock2::flock2 GTest::gtest_main)
 target_include_directories(flock2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(flock2_tests PRIVATE FLOCK2_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(flock2_tests DISCOVERY_TIMEOUT 60)
 
 # The command-line program answers --help and --version.
@@ -33,3 +37,20 @@ add_test(NAME package.find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.find_package PROPERTIES PASS_REGULAR_EXPRESSION "consumer: 1 bird")
+
+# The example program flies scenes/quick.toml in a world of its own.
+add_test(NAME example.own_world COMMAND own_world ${PROJECT_SOURCE_DIR}/scenes/quick.toml 1.0)
+set_tests_properties(example.own_world PROPERTIES PASS_REGULAR_EXPRESSION "1000 birds \\+ 1 tower")
+
+# flock2 run: a bad scene is exit code 2 with the position; a short run writes its outputs.
+add_test(NAME cli.run_bad_scene COMMAND flock2-cli run ${PROJECT_SOURCE_DIR}/scenes/quick.toml
+  --set social.fov=400)
+set_tests_properties(cli.run_bad_scene PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.run_bad_scene_message COMMAND flock2-cli run ${PROJECT_SOURCE_DIR}/scenes/quick.toml
+  --set social.fov=400)
+set_tests_properties(cli.run_bad_scene_message PROPERTIES PASS_REGULAR_EXPRESSION
+  "--set social.fov: \\[social\\] fov: expected a number in \\[0.0, 360.0\\] degrees, got 400")
+add_test(NAME cli.run_quick COMMAND flock2-cli run ${PROJECT_SOURCE_DIR}/scenes/quick.toml
+  --set simulation.duration=0.5 simulation.settle_time=0 --out ${CMAKE_CURRENT_BINARY_DIR}/run-quick
+  --quiet)
+set_tests_properties(cli.run_quick PROPERTIES PASS_REGULAR_EXPRESSION "outputs: .*series.csv")

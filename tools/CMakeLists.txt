@@ -5,3 +5,7 @@ set_target_properties(flock2-cli PROPERTIES OUTPUT_NAME flock2)
 target_link_libraries(flock2-cli PRIVATE flock2::flock2 CLI11::CLI11)
 target_compile_options(flock2-cli PRIVATE -Wall -Wextra)
 install(TARGETS flock2-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Example: a scene loaded into a caller's own world (run by the tests).
+add_executable(own_world examples/own_world.cpp)
+target_link_libraries(own_world PRIVATE flock2::flock2)

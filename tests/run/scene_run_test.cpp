@@ -1,0 +1,125 @@
+// Whole runs: determinism across thread counts, reproduction from the resolved scene, and the
+// sanity of a 500-bird flock (issue 3, deliverable 6).
+#include "flock2/run/scene_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "flock2/scene/scene_loader.hpp"
+
+namespace flock2 {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kScene = R"(
+[simulation]
+duration = 6.0
+settle_time = 1.0
+seed = 42
+
+[world]
+min = [-60.0, 0.0, -60.0]
+max = [60.0, 100.0, 60.0]
+
+[output]
+trajectory_every = 200
+
+[[flock]]
+count = 500
+shape = "box"
+center = [0.0, 40.0, 0.0]
+size = [40.0, 20.0, 40.0]
+heading_spread = 360.0
+)";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("flock2-test-" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::vector<std::vector<double>> readCsv(const fs::path& p, std::vector<std::string>& header) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class SceneRunTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Scene scene = parseScene(kScene, "inline.toml");
+    one_ = scratch("threads1");
+    two_ = scratch("threads2");
+    runScene(scene, {one_, 1, {}});
+    runScene(scene, {two_, 2, {}});
+  }
+  static fs::path one_, two_;
+};
+fs::path SceneRunTest::one_, SceneRunTest::two_;
+
+TEST_F(SceneRunTest, SameSceneAndSeedGiveBitIdenticalOutputsOnOneAndTwoThreads) {
+  for (const char* file : {"series.csv", "final_state.csv", "trajectory.csv", "scene.toml"}) {
+    const std::string a = slurp(one_ / file), b = slurp(two_ / file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_EQ(a, b) << file;
+  }
+}
+
+TEST_F(SceneRunTest, TheResolvedSceneReproducesTheRun) {
+  const fs::path again = scratch("again");
+  runScene(loadScene(one_ / "scene.toml"), {again, 2, {}});
+  EXPECT_EQ(slurp(again / "final_state.csv"), slurp(one_ / "final_state.csv"));
+  EXPECT_EQ(slurp(again / "series.csv"), slurp(one_ / "series.csv"));
+}
+
+TEST_F(SceneRunTest, FiveHundredBirdsStayFiniteAboveGroundAndApart) {
+  std::vector<std::string> header;
+  const auto series = readCsv(one_ / "series.csv", header);
+  ASSERT_EQ(header, seriesColumns());
+  ASSERT_EQ(series.size(), 61u);  // every 0.1 s from 0 to 6 s
+  const auto col = [&](const char* name) {
+    return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  double worst_close = 0;
+  for (const auto& row : series) {
+    for (double v : row) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_GE(row[col("min_height_m")], 0.0);
+    worst_close = std::max(worst_close, row[col("close_fraction")]);
+  }
+  std::printf("[measured] 500 birds, 6 s: worst close (< 0.2 m) fraction %.4f, final speed %.2f "
+              "m/s, polarization %.3f\n",
+              worst_close, series.back()[col("mean_speed_mps")], series.back()[col("polarization")]);
+  EXPECT_LT(worst_close, 0.01);
+  std::vector<std::string> fh;
+  const auto final_state = readCsv(one_ / "final_state.csv", fh);
+  ASSERT_EQ(final_state.size(), 500u);
+  for (const auto& row : final_state) {
+    for (double v : row) ASSERT_TRUE(std::isfinite(v));
+    EXPECT_GE(row[2], 0.0);  // y_m: nobody under the ground
+  }
+}
+
+}  // namespace
+}  // namespace flock2

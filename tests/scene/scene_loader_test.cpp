@@ -1,0 +1,162 @@
+// Every kind of bad scene fails before anything runs, naming file:line:column, the key and what
+// was expected (issue 3, deliverables 3 and 6).
+#include "flock2/scene/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace flock2 {
+namespace {
+
+const char* kMinimal = R"(
+[simulation]
+duration = 2.0
+settle_time = 0.5
+
+[[flock]]
+count = 10
+)";
+
+// The single message of a scene that must fail.
+std::string failure(const std::string& text, std::vector<std::string> sets = {}) {
+  try {
+    parseScene(text, "test.toml", sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "the scene loaded";
+  return "";
+}
+
+TEST(SceneLoader, DefaultsAreTheAppendixAValues) {
+  const Scene s = parseScene(kMinimal, "test.toml");
+  EXPECT_EQ(s.birdCount(), 10);
+  EXPECT_DOUBLE_EQ(s.simulation.dt, 0.005);
+  EXPECT_DOUBLE_EQ(s.social.avoid, 0.02);
+  EXPECT_DOUBLE_EQ(s.social.align, 0.60);
+  EXPECT_DOUBLE_EQ(s.social.cohesion, 0.004);
+  EXPECT_DOUBLE_EQ(s.social.boundary, 0.10);
+  EXPECT_DOUBLE_EQ(s.social.boundary_size, 20);
+  EXPECT_EQ(s.neighbours, 7);
+  EXPECT_DOUBLE_EQ(s.field_of_view_deg, 290);
+  EXPECT_DOUBLE_EQ(s.flight.thrust, 0.2373);
+  EXPECT_DOUBLE_EQ(s.flight.reaction_time, 0.25);
+  EXPECT_NEAR(s.neighbourParams().field_of_view, 290 * M_PI / 180, 1e-15);
+}
+
+TEST(SceneLoader, MissingFileAndFolder) {
+  try {
+    loadScene("/no/such/scene.toml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), "/no/such/scene.toml: cannot open the scene file (no such file)");
+  }
+  try {
+    loadScene(std::filesystem::temp_directory_path());
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder; expected a scene file"), std::string::npos);
+  }
+}
+
+TEST(SceneLoader, TomlSyntaxErrorHasItsPosition) {
+  const std::string m = failure("[simulation]\ndt = = 3\n");
+  EXPECT_EQ(m.rfind("test.toml:2:", 0), 0u) << m;
+  EXPECT_NE(m.find("TOML syntax error"), std::string::npos) << m;
+}
+
+TEST(SceneLoader, UnknownKeySuggestsTheNearestAndPaperSymbols) {
+  std::string m = failure(std::string(kMinimal) + "[social]\nboundry = 0.2\n");
+  EXPECT_EQ(m, "test.toml:9:1: [social] boundry: unknown key; did you mean \"boundary\"?");
+  m = failure(std::string(kMinimal) + "[social]\nk_bound = 0.2\n");
+  EXPECT_EQ(m, "test.toml:9:1: [social] k_bound: unknown key; did you mean \"boundary\"?");
+  m = failure(std::string(kMinimal) + "[socail]\n");
+  EXPECT_EQ(m, "test.toml:8:2: unknown table or key \"socail\"; did you mean \"social\"?");
+}
+
+TEST(SceneLoader, WrongTypeNamesWhatWasExpected) {
+  const std::string m = failure(std::string(kMinimal) + "[social]\nfov = \"wide\"\n");
+  EXPECT_EQ(m, "test.toml:9:7: [social] fov: expected a number in [0.0, 360.0] degrees, got a "
+               "string 'wide'");
+  const std::string v = failure(std::string(kMinimal) + "[world]\nwind = [1, 2]\n");
+  EXPECT_NE(v.find("[world] wind: expected an array of 3 numbers m/s, got an array"),
+            std::string::npos) << v;
+}
+
+TEST(SceneLoader, OutOfRangeShowsTheRange) {
+  const std::string m = failure(std::string(kMinimal) + "[social]\nneighbors = 40\n");
+  EXPECT_EQ(m, "test.toml:9:13: [social] neighbors: expected an integer in [0, 16] birds, got 40");
+  const std::string dt = failure("[simulation]\ndt = -1\n[[flock]]\n");
+  EXPECT_EQ(dt, "test.toml:2:6: [simulation] dt: expected a number in (0.0, 0.1] s, got -1");
+}
+
+TEST(SceneLoader, ImpossibleCombinations) {
+  EXPECT_NE(failure("[simulation]\nduration = 1\nsettle_time = 2\n[[flock]]\n")
+                .find("[simulation] settle_time: must be shorter than duration"),
+            std::string::npos);
+  EXPECT_NE(failure(std::string(kMinimal) + "[world]\nmin = [0, 0, 0]\nmax = [15, 100, 100]\n")
+                .find("a wrapped world must be at least 2 R + 1 m wide"),
+            std::string::npos);
+  EXPECT_NE(failure("[simulation]\nduration = 2\nsettle_time = 1\n[[flock]]\ncenter = [0, 5, 0]\n")
+                .find("test.toml:5:10: [flock 0] center: the spawn region (y -25.0 to 35.0 m) must lie "
+                      "between the ground (0.0 m) and the ceiling (150.0 m)"),
+            std::string::npos);
+  EXPECT_NE(failure("[simulation]\nduration = 2\nsettle_time = 1\n")
+                .find("a scene needs at least one [[flock]]"),
+            std::string::npos);
+  EXPECT_NE(failure("[simulation]\nduration = 2\nsettle_time = 1\n[flock]\ncount = 3\n")
+                .find("flock must be written [[flock]]"),
+            std::string::npos);
+  EXPECT_NE(failure(std::string(kMinimal) + "[flight]\nmin_speed = 20\n")
+                .find("[flight] min_speed: must be below max_speed (18.0 m/s)"),
+            std::string::npos);
+}
+
+TEST(SceneLoader, EveryProblemIsReportedAtOnce) {
+  try {
+    parseScene(std::string(kMinimal) + "[social]\nfov = 400\nalign = -1\nfoo = 1\n", "t.toml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.messages().size(), 3u);
+  }
+}
+
+TEST(SceneLoader, OverridesApplyAndAreCheckedLikeTheFile) {
+  const std::vector<std::string> sets = {"social.boundary=0", "flock.0.count=25",
+                                         "world.wind=[1,0,0]", "simulation.model=flock2"};
+  const Scene s = parseScene(kMinimal, "test.toml", sets);
+  EXPECT_EQ(s.social.boundary, 0.0);
+  EXPECT_EQ(s.flocks[0].count, 25);
+  EXPECT_EQ(s.world.wind.x(), 1.0);
+  EXPECT_EQ(failure(kMinimal, {"social.boundry=0"}),
+            "--set social.boundry: [social] boundry: unknown key; did you mean \"boundary\"?");
+  EXPECT_EQ(failure(kMinimal, {"social.fov=abc"}),
+            "--set social.fov: [social] fov: expected a number in [0.0, 360.0] degrees, got a string "
+            "'abc'");
+  EXPECT_NE(failure(kMinimal, {"flock.3.count=1"}).find("is not an index of the 1 entries"),
+            std::string::npos);
+  EXPECT_NE(failure(kMinimal, {"nonsense"}).find("expected key.path=value"), std::string::npos);
+}
+
+TEST(SceneLoader, ResolvedSceneReadsBackIdentically) {
+  Scene s = parseScene(kMinimal, "test.toml", std::vector<std::string>{"social.fov=291.3",
+                                                                       "flight.thrust=0.1"});
+  const std::string text = resolvedSceneToml(s);
+  const Scene back = parseScene(text, "resolved.toml");
+  const std::string again = resolvedSceneToml(back);
+  EXPECT_EQ(again.substr(again.find('\n')), text.substr(text.find('\n')));
+  EXPECT_EQ(back.field_of_view_deg, 291.3);
+  EXPECT_EQ(back.flight.thrust, 0.1);
+}
+
+TEST(SceneLoader, TheProjectsScenesLoad) {
+  for (const char* name : {"quick", "murmuration", "no-boundary", "collide"}) {
+    const auto path = std::filesystem::path(FLOCK2_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
+    EXPECT_NO_THROW(loadScene(path)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace flock2
