@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "flock2/scene/scene_loader.hpp"
 
 namespace flock2 {
@@ -44,8 +46,10 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// A fresh folder per process: ctest runs the tests of this file in parallel processes.
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("flock2-test-" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("flock2-test-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(p);
   return p;
 }
