@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bench.hpp"
 #include "demo.hpp"
 #include "run_command.hpp"
 #include "flock2/version.hpp"
@@ -42,6 +43,20 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
 
+  flock2::cli::BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Time fixed scenes: ms per step by stage and "
+                                                    "bird-steps per second");
+  bench_cmd->add_option("--birds", bench.birds, "Flock sizes")->capture_default_str();
+  bench_cmd->add_option("--settle-steps", bench.settle_steps, "Steps before timing")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--steps", bench.steps, "Timed steps")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--threads", bench.threads, "Threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--csv", bench.csv, "Append the results to this CSV file");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +64,7 @@ int main(int argc, char** argv) {
   }
   if (*demo_cmd) return flock2::cli::runDemo(demo);
   if (*run_cmd) return flock2::cli::runCommand(run);
+  if (*bench_cmd) return flock2::cli::runBench(bench);
   std::printf("%s", app.help().c_str());
   return 0;
 }

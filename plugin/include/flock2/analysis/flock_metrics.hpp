@@ -12,7 +12,7 @@ namespace flock2 {
 
 /// Settings of the measurements (scene [output]).
 struct MetricsParams {
-  double cluster_distance = 3.0;  ///< birds within this distance are linked [m]
+  double cluster_distance = 5.0;  ///< birds within this distance are linked [m]
   int min_subflock = 10;          ///< a cluster of at least this many birds is a sub-flock
   double close_distance = 0.2;    ///< nearest neighbour under this counts as close [m]
   double search_radius = 10.0;    ///< nearest neighbours are looked for up to here [m]

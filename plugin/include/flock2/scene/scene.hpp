@@ -52,7 +52,9 @@ struct OutputSettings {
   double series_interval = 0.1;    ///< time-series row interval [s]
   bool final_state = true;         ///< write every bird's final state
   std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
-  double cluster_distance = 3.0;   ///< birds this close [m] are linked into one cluster (ours)
+  /// Birds this close [m] are linked into one cluster. Ours: 5 m, half the visual radius R and
+  /// about twice the 2-3 m nearest-neighbour spacing these flocks settle at.
+  double cluster_distance = 5.0;
   std::int64_t min_subflock = 10;  ///< clusters of at least this many birds count as sub-flocks
   double close_distance = 0.2;     ///< nearest neighbour closer than this [m] counts as close
 };

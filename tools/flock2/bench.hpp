@@ -1,0 +1,21 @@
+#pragma once
+// `flock2 bench`: fixed scenes, fixed steps, ms per step by stage and bird-steps per second.
+
+#include <string>
+#include <vector>
+
+namespace flock2::cli {
+
+/// Options of the bench subcommand.
+struct BenchOptions {
+  std::vector<int> birds = {1000, 5000, 10000};  ///< flock sizes to run
+  int settle_steps = 400;   ///< steps flown before timing (2 s at 5 ms)
+  int steps = 200;          ///< timed steps
+  int threads = 0;          ///< 0 = all cores
+  std::string csv;          ///< append results here (empty = do not write)
+};
+
+/// Runs the benchmark and prints a table. Returns the exit code.
+int runBench(const BenchOptions& options);
+
+}  // namespace flock2::cli
