@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +11,12 @@
 
 namespace flock2 {
 namespace {
+
+// Bound on the distance between a bird's fat broadphase AABB centre and its centre of mass:
+// the AABB spans the transforms of the previous and the current substep, so the centre is at
+// most v dt / 2 away, plus symmetric margins. Allow 100 m/s [m/s] and 0.25 m.
+constexpr double kAabbSlackSpeed = 100.0;
+constexpr double kAabbSlackBase = 0.25;
 
 // Collects the neighbours of one bird from the proxies aabbTest reports.
 struct BirdQuery final : btBroadphaseAabbCallback {
@@ -25,8 +32,16 @@ struct BirdQuery final : btBroadphaseAabbCallback {
   int count = 0;
   std::int32_t visible = 0;
 
+  double reject2;  // candidates whose AABB centre is farther than this squared [m^2] are skipped
+  Vec3 image;      // the query box centre (the bird or one of its periodic images)
+
   bool process(const btBroadphaseProxy* proxy) override {
     if (proxy->m_collisionFilterGroup != kBirdGroup) return true;
+    // Prefilter on the proxy's own AABB, before touching the body: a bird's fat AABB centre is
+    // within a few centimetres of its centre of mass.
+    const btVector3 c = 0.5f * (proxy->m_aabbMin + proxy->m_aabbMax);
+    const double cx = c.x() - image.x(), cy = c.y() - image.y(), cz = c.z() - image.z();
+    if (cx * cx + cy * cy + cz * cz > reject2) return true;
     const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
     if (object->getUserPointer() != tag) return true;
     const std::int32_t j = object->getUserIndex();
@@ -60,12 +75,24 @@ BroadphaseNeighbourSearch::BroadphaseNeighbourSearch(btBroadphaseInterface& broa
   if (params.field_of_view >= 2 * M_PI) cos_half_fov_ = -1.0;
 }
 
-void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, Neighbourhood& out,
-                                       int threads) const {
+void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, double dt, Neighbourhood& out,
+                                       int threads) {
   const std::int64_t n = std::int64_t(s.size());
   const double r = params_.radius + 1e-3;  // query box half-size [m], a millimetre of slack
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+  const double reject = params_.radius + kAabbSlackBase + kAabbSlackSpeed * dt;
+  // Query order: birds sorted by the R-sized grid cell they are in (x fastest, then z, then y).
+  if (keys_.size() != s.size()) keys_.resize(s.size()), order_.resize(s.size());  // set-up
   for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3 c = (s.position[i] - box_.min) / params_.radius;
+    const auto cell = [](double v) { return std::uint64_t(std::clamp(v + 64.0, 0.0, 2047.0)); };
+    const std::uint64_t key = (cell(c.y()) << 22) | (cell(c.z()) << 11) | cell(c.x());
+    keys_[i] = (key << 32) | std::uint64_t(i);
+  }
+  std::sort(keys_.begin(), keys_.end());
+  for (std::int64_t k = 0; k < n; ++k) order_[k] = std::int32_t(keys_[k] & 0xffffffffu);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::int64_t i = order_[k];
     BirdQuery q;
     q.snapshot = &s;
     q.box = &box_;
@@ -77,6 +104,7 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, Neighbourhood& ou
     q.cos_half_fov = cos_half_fov_;
     q.k = params_.neighbours;
     q.list = &out.nearest[i];
+    q.reject2 = reject * reject;
     // The box around the bird and, near wrapped faces, its periodic images.
     const Vec3& p = q.position;
     double shifts_x[2] = {0, 0}, shifts_z[2] = {0, 0};
@@ -92,6 +120,7 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, Neighbourhood& ou
     for (int a = 0; a < nx; ++a) {
       for (int b = 0; b < nz; ++b) {
         const Vec3 c = p + Vec3(shifts_x[a], 0, shifts_z[b]);
+        q.image = c;
         broadphase_.aabbTest(detail::toBullet(c - Vec3::Constant(r)),
                              detail::toBullet(c + Vec3::Constant(r)), q);
       }

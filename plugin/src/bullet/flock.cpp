@@ -122,7 +122,7 @@ void Flock::substep(double dt) {
   }
   lap(clock, times_.gather);
   // neighbours: broadphase queries.
-  if (search_) search_->search(snapshot_, neighbourhood_, threads_);
+  if (search_) search_->search(snapshot_, dt, neighbourhood_, threads_);
   lap(clock, times_.neighbours);
   // perceive: turn demands for this substep.
   if (source_) {

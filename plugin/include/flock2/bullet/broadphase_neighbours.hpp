@@ -1,6 +1,9 @@
 #pragma once
 // Neighbour search through Bullet's own broadphase (notes/bullet-notes.md section 3).
 
+#include <cstdint>
+#include <vector>
+
 #include "flock2/bullet/flock_snapshot.hpp"
 #include "flock2/neighbours/neighbourhood.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
@@ -26,8 +29,11 @@ class BroadphaseNeighbourSearch {
   BroadphaseNeighbourSearch(btBroadphaseInterface& broadphase, const void* flock_tag,
                             const NeighbourParams& params, const PeriodicBox& box);
 
-  /// Fills `out` (sized for the snapshot) for every bird, on up to `threads` threads.
-  void search(const FlockSnapshot& snapshot, Neighbourhood& out, int threads) const;
+  /// Fills `out` (sized for the snapshot) for every bird, on up to `threads` threads; `dt` is
+  /// the substep the birds' broadphase AABBs were last updated over [s]. Queries
+  /// are issued in the order of an R-sized grid over the birds (neighbouring queries then touch
+  /// the same tree nodes; notes/bullet-notes.md 3.4); each bird's result is independent of it.
+  void search(const FlockSnapshot& snapshot, double dt, Neighbourhood& out, int threads);
 
   const NeighbourParams& params() const { return params_; }
 
@@ -38,6 +44,8 @@ class BroadphaseNeighbourSearch {
   PeriodicBox box_;
   double radius2_;
   double cos_half_fov_;
+  std::vector<std::uint64_t> keys_;   // scratch: (grid cell << 32 | bird) per bird
+  std::vector<std::int32_t> order_;   // scratch: query order
 };
 
 }  // namespace flock2
