@@ -8,10 +8,12 @@ add_library(flock2
   src/flight/flight_step.cpp
   src/social/social_terms.cpp
   src/social/flock2_perception.cpp
+  src/social/reynolds_perception.cpp
   src/scene/scene.cpp
   src/scene/scene_loader.cpp
   src/scene/scene_world.cpp
   src/analysis/flock_metrics.cpp
+  src/analysis/energy.cpp
   src/io/csv_writer.cpp
   src/run/scene_run.cpp
   src/bullet/broadphase_neighbours.cpp

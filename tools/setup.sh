@@ -10,6 +10,7 @@ packages=(
   libgtest-dev        # GoogleTest, the test suite
   libcli11-dev        # CLI11, the command line
   libtomlplusplus-dev # toml++, scene files
+  gnuplot-nox         # PNG figures (flock2 energy)
 )
 
 missing=()

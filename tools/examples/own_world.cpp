@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   flock2::FlockSnapshot state;
   birds->flock().readState(state);
   flock2::FlockMeter meter({}, scene.periodicBox());
-  const flock2::FlockMetrics m = meter.measure(state, birds->perception().boundaryActive());
+  const flock2::FlockMetrics m = meter.measure(state, birds->boundaryActive());
   std::printf("own world: %zu birds + 1 tower + ground, %.2f s flown\n", birds->flock().size(),
               birds->flock().time());
   std::printf("speed %.2f m/s, polarization %.3f, largest cluster %.3f, %d sub-flocks, "

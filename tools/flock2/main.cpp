@@ -7,6 +7,7 @@
 
 #include "bench.hpp"
 #include "demo.hpp"
+#include "energy_command.hpp"
 #include "run_command.hpp"
 #include "flock2/version.hpp"
 
@@ -57,6 +58,17 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bench_cmd->add_option("--csv", bench.csv, "Append the results to this CSV file");
 
+  flock2::cli::EnergyOptions energy;
+  CLI::App* energy_cmd = app.add_subcommand(
+      "energy", "Regenerate the paper's Table 1 and Figs. 5-6: Flock2 (torque), Flock2 "
+                "(kinematic comparison mode) and Reynolds, 10,000 birds each");
+  energy_cmd->add_option("--scenes", energy.scenes, "Folder with energy-*.toml")->capture_default_str();
+  energy_cmd->add_option("--out", energy.out, "Output folder")->capture_default_str();
+  energy_cmd->add_option("--set", energy.sets, "Override a key in all three scenes")->take_all();
+  energy_cmd->add_option("--threads", energy.threads, "Threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  energy_cmd->add_flag("--quiet", energy.quiet, "No progress lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,6 +77,7 @@ int main(int argc, char** argv) {
   if (*demo_cmd) return flock2::cli::runDemo(demo);
   if (*run_cmd) return flock2::cli::runCommand(run);
   if (*bench_cmd) return flock2::cli::runBench(bench);
+  if (*energy_cmd) return flock2::cli::runEnergy(energy);
   std::printf("%s", app.help().c_str());
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -54,6 +55,7 @@ std::size_t Flock::addBird(const BirdSpawn& spawn) {
   snapshot_.resize(n);
   previous_angular_velocity_.resize(n, Vec3::Zero());
   demands_.resize(n);
+  social_forces_.resize(n, Vec3::Zero());
   telemetry_.resize(n);
   if (search_) neighbourhood_.resize(n);
   return n - 1;
@@ -124,9 +126,15 @@ void Flock::substep(double dt) {
   // neighbours: broadphase queries.
   if (search_) search_->search(snapshot_, dt, neighbourhood_, threads_);
   lap(clock, times_.neighbours);
-  // perceive: turn demands for this substep.
-  if (source_) {
-    const SubstepView view{snapshot_, search_ ? &neighbourhood_ : nullptr, time_, dt, threads_};
+  // perceive: turn demands (or social forces) for this substep.
+  const SubstepView view{snapshot_, search_ ? &neighbourhood_ : nullptr, time_, dt, threads_};
+  if (steering_ == Steering::kForces) {
+    if (force_source_) {
+      force_source_->computeForces(view, social_forces_);
+    } else {
+      std::fill(social_forces_.begin(), social_forces_.end(), Vec3::Zero());
+    }
+  } else if (source_) {
     source_->computeDemands(view, demands_);
   } else {
     std::fill(demands_.begin(), demands_.end(), TurnDemand{});
@@ -134,16 +142,51 @@ void Flock::substep(double dt) {
   lap(clock, times_.perceive);
   // fly and apply.
   const bool first = substeps_ == 0;
+  const FlightParams& p = model_.params();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     BirdTelemetry& t = telemetry_[i];
+    btRigidBody& b = *bodies_[i];
+    BodyState state = snapshot_.state(i);
     t.demand = demands_[i];
-    t.flight = fly(model_, snapshot_.state(i), demands_[i], wind_, dt);
     t.angular_acceleration =
         first ? Vec3::Zero()
               : Vec3((snapshot_.angular_velocity[i] - previous_angular_velocity_[i]) / dt);
     previous_angular_velocity_[i] = snapshot_.angular_velocity[i];
-    btRigidBody& b = *bodies_[i];
+    if (steering_ == Steering::kForces) {
+      // Social force, a force holding the speed band, and a torque along the velocity.
+      t.social_force = social_forces_[i];
+      const Vec3 next = state.velocity + social_forces_[i] * (dt / p.mass);
+      const double speed = next.norm();
+      const double target = std::clamp(speed, force_min_speed_, p.max_speed);
+      const Vec3 dir = speed > 1e-9 ? Vec3(next / speed) : BodyFrame::of(state.orientation).forward;
+      t.speed_force = (target * dir - next) * (p.mass / dt);
+      t.flight = FlightOutput{};
+      t.flight.force = t.social_force + t.speed_force;
+      AttitudeTarget target_attitude;
+      target_attitude.orientation = levelOrientationOr(dir, state.orientation);
+      target_attitude.angular_velocity =
+          state.velocity.norm() > 1e-6
+              ? Vec3(dir.cross(t.flight.force / p.mass) / state.velocity.norm())
+              : Vec3::Zero();
+      const Mat3 inertia = worldInertia(model_, state.orientation);
+      t.flight.target = target_attitude;
+      t.flight.torque = controlTorque(model_, state, target_attitude, inertia, dir, 0.0);
+      t.velocity = state.velocity;
+    } else {
+      if (steering_ == Steering::kKinematic) {
+        // Rotate the velocity by the demand (eqs. 17-19 applied to the direction of motion),
+        // then fly straight and level along it.
+        const BodyFrame frame = BodyFrame::of(state.orientation);
+        const Vec3 v = demandRotation(frame, demands_[i], dt, p.reaction_time) * state.velocity;
+        state.velocity = v;
+        b.setLinearVelocity(detail::toBullet(v));
+        t.flight = fly(model_, state, TurnDemand{}, wind_, dt);
+      } else {
+        t.flight = fly(model_, state, demands_[i], wind_, dt);
+      }
+      t.velocity = state.velocity;
+    }
     b.clearForces();
     b.applyCentralForce(detail::toBullet(t.flight.force));
     b.applyTorque(detail::toBullet(t.flight.torque));

@@ -46,3 +46,13 @@ Quat levelOrientation(const Vec3& forward) {
 }
 
 }  // namespace flock2
+
+namespace flock2 {
+
+Quat levelOrientationOr(const Vec3& forward, const Quat& fallback) {
+  const double n = forward.norm();
+  if (!(n > 0) || forward.cross(kWorldUp).norm() < 1e-6 * n) return fallback;
+  return levelOrientation(forward);
+}
+
+}  // namespace flock2

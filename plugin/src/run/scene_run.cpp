@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "flock2/analysis/energy.hpp"
 #include "flock2/io/csv_writer.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/scene/scene_world.hpp"
@@ -81,7 +82,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   auto record = [&](long step) {
     flock.readState(state);
     const bool perceived = step > 0;
-    result.last = meter.measure(state, perceived ? instance->perception().boundaryActive()
+    result.last = meter.measure(state, perceived ? instance->boundaryActive()
                                                  : std::span<const std::uint8_t>{});
     const FlockMetrics& m = result.last;
     series.row({step * dt, m.mean_speed, m.polarization, m.largest_cluster_fraction,
@@ -99,6 +100,11 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     }
   };
 
+  // Energy over the measurement window [settle_time, duration].
+  std::optional<EnergyMeter> energy;
+  if (scene.output.energy) energy.emplace(flock.size());
+  const long settle_steps = std::lround(scene.simulation.settle_time / dt);
+
   record(0);
   if (trajectory) recordTrajectory(0);
   auto last_progress = Clock::now();
@@ -106,6 +112,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     const auto t0 = Clock::now();
     world.stepSimulation(btScalar(dt), 1, btScalar(dt));
     result.step_seconds += seconds(t0);
+    if (energy && step > settle_steps) energy->add(flock, dt);
     if (step % series_every == 0) record(step);
     if (trajectory && step % scene.output.trajectory_every == 0) recordTrajectory(step);
     if (options.progress && seconds(last_progress) >= 1.0) {
@@ -119,7 +126,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     CsvWriter out(options.out_dir / "final_state.csv",
                   {"bird", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "qw", "qx", "qy",
                    "qz", "wx_radps", "wy_radps", "wz_radps", "visible_birds", "boundary_active"});
-    const auto boundary = instance->perception().boundaryActive();
+    const auto boundary = instance->boundaryActive();
     const Neighbourhood& nb = flock.neighbourhood();
     for (std::size_t i = 0; i < state.size(); ++i) {
       const Vec3& p = state.position[i];
@@ -130,6 +137,21 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
                w.x(), w.y(), w.z(), nb.size() ? double(nb.visible[i]) : 0.0,
                boundary.empty() ? 0.0 : double(boundary[i])});
     }
+  }
+  if (energy) {
+    std::vector<std::string> columns = {"bird"};
+    columns.insert(columns.end(), powerColumns().begin(), powerColumns().end());
+    CsvWriter birds(options.out_dir / "energy_birds.csv", columns);
+    for (std::size_t i = 0; i < energy->birds(); ++i) {
+      std::vector<double> row = {double(i)};
+      const std::vector<double> v = powerValues(energy->birdMean(i));
+      row.insert(row.end(), v.begin(), v.end());
+      birds.row(row);
+    }
+    CsvWriter mean(options.out_dir / "energy.csv", powerColumns());
+    mean.row(powerValues(energy->flockMean()));
+    result.energy = energy->flockMean();
+    result.energy_samples = energy->samples();
   }
   result.steps = steps;
   result.stages = flock.stageTimes();

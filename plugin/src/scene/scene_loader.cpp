@@ -371,6 +371,14 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
     ctx.error(output.whereOf("series_interval"),
               output.label("series_interval") + "must be at least dt (" + fmt(sm.dt) + " s)");
   }
+  if (sm.model == "reynolds" && sm.steering != "torque") {
+    ctx.error(sim.whereOf("steering"), sim.label("steering") + "applies to model = \"flock2\" "
+                                           "only; remove it for the Reynolds model");
+  }
+  if (sm.model == "reynolds" && s.reynolds.min_speed >= s.flight.max_speed) {
+    ctx.error(ctx.file, "[reynolds] min_speed must be below [flight] max_speed (" +
+                            fmt(s.flight.max_speed) + " m/s)");
+  }
   if (s.flight.min_speed >= s.flight.max_speed) {
     ctx.error(flight.whereOf("min_speed"), flight.label("min_speed") + "must be below max_speed (" +
                                                fmt(s.flight.max_speed) + " m/s)");
@@ -431,7 +439,8 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   std::int64_t seed = std::int64_t(s.simulation.seed);
   sim.integer("seed", seed, 0, std::numeric_limits<std::int64_t>::max(), "");
   s.simulation.seed = std::uint64_t(seed);
-  sim.choice("model", s.simulation.model, {"flock2"});
+  sim.choice("model", s.simulation.model, {"flock2", "reynolds"});
+  sim.choice("steering", s.simulation.steering, {"torque", "kinematic"});
 
   TableReader world(section("world"), "world", ctx);
   world.vec3("min", s.world.min, " m");
@@ -447,9 +456,16 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   readFlight(flight, s);
   TableReader social(section("social"), "social", ctx);
   readSocial(social, s);
+  TableReader reynolds(section("reynolds"), "reynolds", ctx);
+  reynolds.number("avoid", s.reynolds.avoid, atLeast(0), " N");
+  reynolds.number("align", s.reynolds.align, atLeast(0), " N s/m");
+  reynolds.number("cohesion", s.reynolds.cohesion, atLeast(0), " N/m");
+  reynolds.number("min_speed", s.reynolds.min_speed, atLeast(0), " m/s");
+  reynolds.number("altitude_accel", s.reynolds.altitude_accel, atLeast(0), " m/s^2");
   TableReader output(section("output"), "output", ctx);
   output.number("series_interval", s.output.series_interval, above(0), " s");
   output.boolean("final_state", s.output.final_state);
+  output.boolean("energy", s.output.energy);
   output.integer("trajectory_every", s.output.trajectory_every, 0, 1'000'000'000, " steps");
   output.number("cluster_distance", s.output.cluster_distance, above(0), " m");
   output.integer("min_subflock", s.output.min_subflock, 1, 1'000'000'000, " birds");
@@ -469,18 +485,19 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
       }
     }
   }
-  const std::vector<std::string> tables = {"simulation", "world", "flight", "social", "output", "flock"};
+  const std::vector<std::string> tables = {"simulation", "world",  "flight", "social",
+                                           "reynolds",   "output", "flock"};
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
     std::string msg = "unknown table or key \"" + key + "\"";
     const std::string sg = suggestion(key, tables);
-    msg += sg.empty() ? "; expected one of [simulation], [world], [flight], [social], [output], "
-                        "[[flock]]"
+    msg += sg.empty() ? "; expected one of [simulation], [world], [flight], [social], [reynolds], "
+                        "[output], [[flock]]"
                       : "; did you mean \"" + sg + "\"?";
     ctx.error(ctx.where(k.source(), key), msg);
   }
-  for (TableReader* r : {&sim, &world, &flight, &social, &output}) r->finish();
+  for (TableReader* r : {&sim, &world, &flight, &social, &reynolds, &output}) r->finish();
   for (TableReader& r : flocks) r.finish();
   if (ctx.errors.empty()) checkCombinations(s, ctx, sim, world, flight, social, output, flocks);
   if (!ctx.errors.empty()) throw SceneError(ctx.errors);
@@ -536,6 +553,7 @@ std::string resolvedSceneToml(const Scene& s) {
   num("settle_time", s.simulation.settle_time);
   integer("seed", std::int64_t(s.simulation.seed));
   text("model", s.simulation.model);
+  text("steering", s.simulation.steering);
   o << "\n[world]\n";
   vec("min", s.world.min);
   vec("max", s.world.max);
@@ -580,6 +598,12 @@ std::string resolvedSceneToml(const Scene& s) {
   num("ground_strength", p.ground_strength);
   num("ceiling_band", p.ceiling_band);
   num("ceiling_strength", p.ceiling_strength);
+  o << "\n[reynolds]\n";
+  num("avoid", s.reynolds.avoid);
+  num("align", s.reynolds.align);
+  num("cohesion", s.reynolds.cohesion);
+  num("min_speed", s.reynolds.min_speed);
+  num("altitude_accel", s.reynolds.altitude_accel);
   for (const FlockSpawn& fl : s.flocks) {
     o << "\n[[flock]]\n";
     integer("count", fl.count);
@@ -594,6 +618,7 @@ std::string resolvedSceneToml(const Scene& s) {
   o << "\n[output]\n";
   num("series_interval", s.output.series_interval);
   boolean("final_state", s.output.final_state);
+  boolean("energy", s.output.energy);
   integer("trajectory_every", s.output.trajectory_every);
   num("cluster_distance", s.output.cluster_distance);
   integer("min_subflock", s.output.min_subflock);

@@ -47,14 +47,25 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
   }
 
   const PeriodicBox box = scene.periodicBox();
-  inst->perception_ =
-      std::make_unique<Flock2Perception>(scene.social, box, scene.altitudeLimits());
   inst->flock_ = std::make_unique<Flock>(world, scene.flightParams(), w.wind);
   Flock& flock = *inst->flock_;
   flock.setPeriodicBox(box);
   flock.enableNeighbourSearch(scene.neighbourParams());
-  flock.setDemandSource(inst->perception_.get());
   flock.setThreads(threads);
+  if (scene.simulation.model == "reynolds") {
+    inst->reynolds_ = std::make_unique<ReynoldsPerception>(
+        scene.reynolds, scene.flight.mass, box, scene.altitudeLimits(), scene.social.ground_band,
+        scene.social.ceiling_band);
+    flock.setSteering(Steering::kForces);
+    flock.setForceSource(inst->reynolds_.get());
+    flock.setForceMinSpeed(scene.reynolds.min_speed);
+  } else {
+    inst->perception_ =
+        std::make_unique<Flock2Perception>(scene.social, box, scene.altitudeLimits());
+    flock.setDemandSource(inst->perception_.get());
+    flock.setSteering(scene.simulation.steering == "kinematic" ? Steering::kKinematic
+                                                               : Steering::kTorque);
+  }
 
   // Spawns: per bird, position draws then one heading draw, flocks in file order.
   std::mt19937_64 rng(scene.simulation.seed);

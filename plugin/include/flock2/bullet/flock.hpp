@@ -37,11 +37,32 @@ struct StageTimes {
   double total() const { return wrap + gather + neighbours + perceive + fly; }
 };
 
+/// How a flock's birds are moved.
+enum class Steering {
+  /// Flock2 as this project models it (DESIGN.md 4.3): lift, drag, thrust and gravity as forces
+  /// and a torque toward the attitude that realises the turn demand. The default.
+  kTorque,
+  /// Comparison mode (DESIGN.md 4.4): the author's program turns birds by rotating the velocity
+  /// vector directly. Each substep the velocity is rotated by the demand (paper eqs. 17-19, the
+  /// one velocity write of the project), then lift, drag, thrust and gravity act as forces and
+  /// the torque holds the attitude that carries the weight along the new direction.
+  kKinematic,
+  /// Force-based models (the Reynolds baseline, DESIGN.md 4.5): the SocialForceSource's force
+  /// moves the bird, plus a force holding the speed inside [force_min_speed, max_speed]; no
+  /// aerodynamics or gravity act; a torque keeps the body along the velocity, wings level.
+  kForces,
+};
+
 /// What the flock computed for one bird in the last substep.
 struct BirdTelemetry {
-  FlightOutput flight;                      ///< forces, torque, commanded attitude
+  FlightOutput flight;                      ///< forces, torque, commanded attitude (kForces: only
+                                            ///< force and torque are set)
   TurnDemand demand;                        ///< the turn demand it flew
   Vec3 angular_acceleration = Vec3::Zero();  ///< (omega - omega_prev) / dt from the body [rad/s^2]
+  Vec3 velocity = Vec3::Zero();       ///< velocity the forces were computed for [m/s] (kinematic:
+                                      ///< after the rotation)
+  Vec3 social_force = Vec3::Zero();   ///< kForces: the model's social force [N]
+  Vec3 speed_force = Vec3::Zero();    ///< kForces: the force that held the speed band [N]
 };
 
 /// A flock attached to a caller's world.
@@ -98,6 +119,13 @@ class Flock {
   /// Sets where turn demands come from (not owned; must outlive its use). Null means no demand:
   /// every bird flies level and straight.
   void setDemandSource(TurnDemandSource* source) { source_ = source; }
+  /// Chooses how birds are moved (set-up only). kForces needs a SocialForceSource.
+  void setSteering(Steering steering) { steering_ = steering; }
+  Steering steering() const { return steering_; }
+  /// The social-force model for Steering::kForces (not owned).
+  void setForceSource(SocialForceSource* source) { force_source_ = source; }
+  /// Lowest speed of Steering::kForces [m/s] (the paper's Reynolds runs: 10 m/s, section 3.1).
+  void setForceMinSpeed(double speed) { force_min_speed_ = speed; }
   /// Turns on the broadphase neighbour search of every substep (its results reach the demand
   /// source through SubstepView::neighbours). Throws std::invalid_argument for bad params.
   void enableNeighbourSearch(const NeighbourParams& params);
@@ -133,6 +161,10 @@ class Flock {
   std::vector<TurnDemand> demands_;
   std::vector<BirdTelemetry> telemetry_;
   TurnDemandSource* source_ = nullptr;
+  SocialForceSource* force_source_ = nullptr;
+  Steering steering_ = Steering::kTorque;
+  double force_min_speed_ = 10.0;
+  std::vector<Vec3> social_forces_;
   PeriodicBox box_;
   std::unique_ptr<BroadphaseNeighbourSearch> search_;
   Neighbourhood neighbourhood_;

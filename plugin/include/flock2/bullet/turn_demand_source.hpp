@@ -36,6 +36,17 @@ class TurnDemandSource {
   virtual void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) = 0;
 };
 
+/// Computes every bird's social force for one substep, for force-based models (the Reynolds
+/// baseline, DESIGN.md 4.5). Same contract as TurnDemandSource: called once per substep from
+/// the pre-tick callback after gather and neighbours, writes forces[i] [N] for every bird from
+/// the view alone, never calls into Bullet.
+class SocialForceSource {
+ public:
+  virtual ~SocialForceSource() = default;
+  /// Fills `forces` (one per bird, same order as the snapshot) [N].
+  virtual void computeForces(const SubstepView& view, std::span<Vec3> forces) = 0;
+};
+
 /// Steers each bird toward a target heading in the horizontal plane: the demand is `gain` times
 /// the rotation about the vertical from the heading of its motion to the target, the heading
 /// error wrapped into (-pi, pi] (so a 180 degree demand turns right, level). A bird settles on

@@ -51,4 +51,7 @@ double bankAngleOf(const BodyFrame& frame);
 /// `forward` must not be vertical.
 Quat levelOrientation(const Vec3& forward);
 
+/// levelOrientation(forward), or `fallback` when `forward` is (nearly) vertical or zero.
+Quat levelOrientationOr(const Vec3& forward, const Quat& fallback);
+
 }  // namespace flock2

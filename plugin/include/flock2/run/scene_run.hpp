@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "flock2/analysis/energy.hpp"
 #include "flock2/analysis/flock_metrics.hpp"
 #include "flock2/bullet/flock.hpp"
 #include "flock2/scene/scene.hpp"
@@ -32,6 +33,8 @@ struct RunResult {
   double step_seconds = 0;  ///< wall time inside stepSimulation() [s], flock stages included
   StageTimes stages;        ///< the flock's share of step_seconds, by stage
   FlockMetrics last;        ///< the metrics of the last time-series row
+  PowerTerms energy;        ///< flock means over [settle_time, duration] (output.energy)
+  long energy_samples = 0;  ///< steps in the energy window
 };
 
 /// The columns of series.csv, in order.
@@ -42,7 +45,9 @@ const std::vector<std::string>& seriesColumns();
 /// - scene.toml: the resolved scene (every default filled, seed, program version);
 /// - series.csv: seriesColumns() every output.series_interval, from t = 0;
 /// - final_state.csv: every bird at the end (if output.final_state);
-/// - trajectory.csv: every bird every output.trajectory_every steps (if > 0).
+/// - trajectory.csv: every bird every output.trajectory_every steps (if > 0);
+/// - energy.csv, energy_birds.csv: the flock means and each bird's means of the power terms
+///   over (settle_time, duration] (if output.energy).
 /// Throws std::runtime_error if an output cannot be written.
 RunResult runScene(const Scene& scene, const RunOptions& options);
 

@@ -12,6 +12,7 @@
 #include "flock2/neighbours/neighbourhood.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
 #include "flock2/social/flock2_perception.hpp"
+#include "flock2/social/reynolds_perception.hpp"
 #include "flock2/social/social_params.hpp"
 
 namespace flock2 {
@@ -22,7 +23,10 @@ struct SimulationSettings {
   double duration = 60.0;     ///< simulated time [s]
   double settle_time = 5.0;   ///< time before measurements count [s], Appendix A
   std::uint64_t seed = 1;     ///< random seed of the spawns
-  std::string model = "flock2";  ///< "flock2" (the Reynolds baseline arrives with issue 4)
+  std::string model = "flock2";     ///< "flock2" or "reynolds" (the baseline, DESIGN.md 4.5)
+  /// Flock2 only: "torque" (this project's model, the default) or "kinematic" (the comparison
+  /// mode of DESIGN.md 4.4: the velocity is rotated directly, as in the author's program).
+  std::string steering = "torque";
 };
 
 /// [world]: bounds, wrap-around, air and ground.
@@ -51,6 +55,7 @@ struct FlockSpawn {
 struct OutputSettings {
   double series_interval = 0.1;    ///< time-series row interval [s]
   bool final_state = true;         ///< write every bird's final state
+  bool energy = false;             ///< write the energy analysis over [settle_time, duration]
   std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
   /// Birds this close [m] are linked into one cluster. Ours: 5 m, half the visual radius R and
   /// about twice the 2-3 m nearest-neighbour spacing these flocks settle at.
@@ -67,6 +72,7 @@ struct Scene {
   FlightParams flight;             ///< stall_angle unused here: see stall_angle_deg
   double stall_angle_deg = 15.0;   ///< [flight] stall_angle [deg]
   SocialParams social;
+  ReynoldsParams reynolds;         ///< [reynolds], used when model = "reynolds"
   std::int64_t neighbours = 7;     ///< [social] neighbors, N_topo, Appendix A
   double field_of_view_deg = 290;  ///< [social] fov, full cone [deg], Appendix A
   double radius = 10.0;            ///< [social] radius R [m], section 3

@@ -6,6 +6,7 @@
 #include "flock2/bullet/flock.hpp"
 #include "flock2/scene/scene.hpp"
 #include "flock2/social/flock2_perception.hpp"
+#include "flock2/social/reynolds_perception.hpp"
 
 class btDiscreteDynamicsWorld;
 class btRigidBody;
@@ -23,8 +24,12 @@ class SceneInstance {
   /// The birds of every [[flock]] entry, in file order (one Flock, one species).
   Flock& flock() { return *flock_; }
   const Flock& flock() const { return *flock_; }
-  /// The model's perception (its boundary flags and centroid are measured from it).
-  const Flock2Perception& perception() const { return *perception_; }
+  /// The Flock2 perception (null for the Reynolds model).
+  const Flock2Perception* perception() const { return perception_.get(); }
+  /// Per-bird boundary-term flags of the last substep (empty for Reynolds or before a step).
+  std::span<const std::uint8_t> boundaryActive() const {
+    return perception_ ? perception_->boundaryActive() : std::span<const std::uint8_t>{};
+  }
   /// The ground body, or null when the scene has none.
   const btRigidBody* ground() const { return ground_.get(); }
   const Scene& scene() const { return scene_; }
@@ -38,7 +43,8 @@ class SceneInstance {
   Scene scene_;
   std::unique_ptr<btCollisionShape> ground_shape_;
   std::unique_ptr<btRigidBody> ground_;
-  std::unique_ptr<Flock2Perception> perception_;  // declared before the flock that uses it
+  std::unique_ptr<Flock2Perception> perception_;  // declared before the flock that uses them
+  std::unique_ptr<ReynoldsPerception> reynolds_;
   std::unique_ptr<Flock> flock_;
 };
 
