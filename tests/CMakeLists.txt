@@ -10,6 +10,7 @@ add_executable(flock2_tests
   social/social_terms_test.cpp
   scene/scene_loader_test.cpp
   analysis/flock_metrics_test.cpp
+  analysis/energy_test.cpp
   run/scene_run_test.cpp
   bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp
@@ -54,3 +55,9 @@ add_test(NAME cli.run_quick COMMAND flock2-cli run ${PROJECT_SOURCE_DIR}/scenes/
   --set simulation.duration=0.5 simulation.settle_time=0 --out ${CMAKE_CURRENT_BINARY_DIR}/run-quick
   --quiet)
 set_tests_properties(cli.run_quick PROPERTIES PASS_REGULAR_EXPRESSION "outputs: .*series.csv")
+
+# flock2 energy end to end on small flocks: the table, and both figures drawn by gnuplot.
+add_test(NAME cli.energy_small COMMAND ${CMAKE_COMMAND}
+  -DFLOCK2=$<TARGET_FILE:flock2-cli> -DSCENES=${PROJECT_SOURCE_DIR}/scenes
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/energy-small -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_energy.cmake)
+set_tests_properties(cli.energy_small PROPERTIES PASS_REGULAR_EXPRESSION "energy outputs complete")

@@ -114,6 +114,25 @@ TEST(SceneLoader, ImpossibleCombinations) {
             std::string::npos);
 }
 
+TEST(SceneLoader, ModelsAndSteering) {
+  EXPECT_EQ(parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.model=reynolds"})
+                .simulation.model,
+            "reynolds");
+  EXPECT_EQ(parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.steering=kinematic"})
+                .simulation.steering,
+            "kinematic");
+  EXPECT_NE(failure(kMinimal, {"simulation.model=reynolds", "simulation.steering=kinematic"})
+                .find("applies to model = \"flock2\" only"),
+            std::string::npos);
+  EXPECT_EQ(failure(kMinimal, {"simulation.model=boids"}),
+            "--set simulation.model: [simulation] model: expected one of \"flock2\", "
+            "\"reynolds\", got \"boids\"");
+  const Scene r = parseScene(kMinimal, "t.toml", std::vector<std::string>{"reynolds.avoid=0.2"});
+  EXPECT_EQ(r.reynolds.avoid, 0.2);
+  EXPECT_EQ(r.reynolds.align, 0.60);     // R_align, Appendix A
+  EXPECT_EQ(r.reynolds.cohesion, 0.08);  // R_cohes, Appendix A
+}
+
 TEST(SceneLoader, EveryProblemIsReportedAtOnce) {
   try {
     parseScene(std::string(kMinimal) + "[social]\nfov = 400\nalign = -1\nfoo = 1\n", "t.toml");
@@ -152,7 +171,8 @@ TEST(SceneLoader, ResolvedSceneReadsBackIdentically) {
 }
 
 TEST(SceneLoader, TheProjectsScenesLoad) {
-  for (const char* name : {"quick", "murmuration", "no-boundary", "collide"}) {
+  for (const char* name : {"quick", "murmuration", "no-boundary", "collide", "energy-flock2",
+                           "energy-kinematic", "energy-reynolds"}) {
     const auto path = std::filesystem::path(FLOCK2_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
     EXPECT_NO_THROW(loadScene(path)) << name;
   }
