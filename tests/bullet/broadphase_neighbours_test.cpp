@@ -30,7 +30,7 @@ Neighbourhood bruteForce(const FlockSnapshot& s, const NeighbourParams& p, const
       }
     }
     std::sort(seen.begin(), seen.end());
-    out.visible[i] = int(seen.size());
+    out.visible[i] = p.count_cap > 0 ? std::min(int(seen.size()), p.count_cap) : int(seen.size());
     out.count[i] = std::int8_t(std::min<std::size_t>(seen.size(), p.neighbours));
     for (int m = 0; m < out.count[i]; ++m) out.nearest[i][m] = seen[m].second;
   }
@@ -52,8 +52,11 @@ TEST(BroadphaseNeighbours, AgreesExactlyWithBruteForceIncludingSeamsAndTheRadius
   box.min = Vec3(-30, 0, -30);
   box.max = Vec3(30, 60, 30);
   box.wrap_x = box.wrap_z = true;
-  NeighbourParams params;  // 7 neighbours, R = 10 m, fov 290 degrees
-  for (int threads : {1, 2}) {
+  // 7 neighbours, R = 10 m, fov 290 degrees; n_i counted in full, then capped at B = 20 (the
+  // capped search first tries a smaller radius and must give the same answer).
+  for (const auto& [threads, cap] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{1, 20}, std::pair{2, 20}}) {
+    NeighbourParams params;
+    params.count_cap = cap;
     testing::TestWorld w;
     Flock flock(w.world, FlightParams{});
     flock.setPeriodicBox(box);
@@ -68,7 +71,11 @@ TEST(BroadphaseNeighbours, AgreesExactlyWithBruteForceIncludingSeamsAndTheRadius
     for (int i = 0; i < 1500; ++i) {
       flock.addBird({Vec3(30 * u(rng), 30 + 28 * u(rng), 30 * u(rng)), random_velocity()});
     }
-    // Birds on both sides of the seams, a corner, and pairs exactly R apart (also across a seam).
+    // A dense clump (where the capped search's small first radius suffices), birds on both
+    // sides of the seams, a corner, and pairs exactly R apart (also across a seam).
+    for (int i = 0; i < 400; ++i) {
+      flock.addBird({Vec3(5 * u(rng), 30 + 5 * u(rng), 5 * u(rng)), random_velocity()});
+    }
     const Vec3 east(10, 0, 0);
     flock.addBird({Vec3(29.999, 20, 0), east});
     flock.addBird({Vec3(-29.999, 20, 0.5), east});
@@ -79,16 +86,16 @@ TEST(BroadphaseNeighbours, AgreesExactlyWithBruteForceIncludingSeamsAndTheRadius
     flock.addBird({Vec3(-25, 50, 0), -east});  // exactly R across the x seam from the next
     flock.addBird({Vec3(25, 50, 0), east});
     int links = 0;
-    for (int step = 0; step < 5; ++step) {
+    for (int step = 0; step < 12; ++step) {
       w.world.stepSimulation(0.005f, 1, 0.005f);
       const FlockSnapshot& s = flock.snapshot();
       if (step == 0) {  // the first search really has pairs exactly R apart
-        ASSERT_EQ(box.displacement(s.position[1504], s.position[1505]).squaredNorm(), 100.0);
-        ASSERT_EQ(box.displacement(s.position[1507], s.position[1506]).squaredNorm(), 100.0);
+        ASSERT_EQ(box.displacement(s.position[1904], s.position[1905]).squaredNorm(), 100.0);
+        ASSERT_EQ(box.displacement(s.position[1907], s.position[1906]).squaredNorm(), 100.0);
       }
       expectSame(flock.neighbourhood(), bruteForce(s, params, box), links);
     }
-    EXPECT_GT(links, 5 * 1500 * 3);  // the configurations are dense enough to matter
+    EXPECT_GT(links, 12 * 1500 * 3);  // the configurations are dense enough to matter
   }
 }
 

@@ -62,6 +62,9 @@ BroadphaseNeighbourSearch::BroadphaseNeighbourSearch(btBroadphaseInterface& broa
                                                      const NeighbourParams& params,
                                                      const PeriodicBox& box)
     : broadphase_(broadphase), tag_(flock_tag), params_(params), box_(box) {
+  if (params.count_cap != 0 && params.count_cap < params.neighbours) {
+    throw std::invalid_argument("count_cap must be 0 or at least neighbours");
+  }
   if (params.neighbours < 0 || params.neighbours > kMaxNeighbours) {
     throw std::invalid_argument("neighbours must be in [0, 16]");
   }
@@ -78,8 +81,6 @@ BroadphaseNeighbourSearch::BroadphaseNeighbourSearch(btBroadphaseInterface& broa
 void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, double dt, Neighbourhood& out,
                                        int threads) {
   const std::int64_t n = std::int64_t(s.size());
-  const double r = params_.radius + 1e-3;  // query box half-size [m], a millimetre of slack
-  const double reject = params_.radius + kAabbSlackBase + kAabbSlackSpeed * dt;
   // Query order: birds sorted by the R-sized grid cell they are in (x fastest, then z, then y).
   if (keys_.size() != s.size()) keys_.resize(s.size()), order_.resize(s.size());  // set-up
   for (std::int64_t i = 0; i < n; ++i) {
@@ -90,6 +91,9 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, double dt, Neighb
   }
   std::sort(keys_.begin(), keys_.end());
   for (std::int64_t k = 0; k < n; ++k) order_[k] = std::int32_t(keys_[k] & 0xffffffffu);
+  if (first_radius_.size() != s.size()) first_radius_.assign(s.size(), float(0.5 * params_.radius));
+  const int cap = params_.count_cap;
+  const double slack = kAabbSlackBase + kAabbSlackSpeed * dt;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::int64_t i = order_[k];
@@ -100,33 +104,51 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s, double dt, Neighb
     q.self = std::int32_t(i);
     q.position = s.position[i];
     q.forward = s.orientation[i] * Vec3::UnitX();
-    q.radius2 = radius2_;
     q.cos_half_fov = cos_half_fov_;
     q.k = params_.neighbours;
     q.list = &out.nearest[i];
-    q.reject2 = reject * reject;
-    // The box around the bird and, near wrapped faces, its periodic images.
-    const Vec3& p = q.position;
-    double shifts_x[2] = {0, 0}, shifts_z[2] = {0, 0};
-    int nx = 1, nz = 1;
-    if (box_.wrap_x) {
-      if (p.x() - r < box_.min.x()) shifts_x[nx++] = box_.lengthX();
-      else if (p.x() + r > box_.max.x()) shifts_x[nx++] = -box_.lengthX();
-    }
-    if (box_.wrap_z) {
-      if (p.z() - r < box_.min.z()) shifts_z[nz++] = box_.lengthZ();
-      else if (p.z() + r > box_.max.z()) shifts_z[nz++] = -box_.lengthZ();
-    }
-    for (int a = 0; a < nx; ++a) {
-      for (int b = 0; b < nz; ++b) {
-        const Vec3 c = p + Vec3(shifts_x[a], 0, shifts_z[b]);
-        q.image = c;
-        broadphase_.aabbTest(detail::toBullet(c - Vec3::Constant(r)),
-                             detail::toBullet(c + Vec3::Constant(r)), q);
+    // One pass of queries of half-size `radius` around the bird and, near wrapped faces, its
+    // periodic images.
+    auto pass = [&](double radius) {
+      q.count = 0;
+      q.visible = 0;
+      q.radius2 = radius * radius;
+      q.reject2 = (radius + slack) * (radius + slack);
+      const double r = radius + 1e-3;  // a millimetre of slack on the box
+      const Vec3& p = q.position;
+      double shifts_x[2] = {0, 0}, shifts_z[2] = {0, 0};
+      int nx = 1, nz = 1;
+      if (box_.wrap_x) {
+        if (p.x() - r < box_.min.x()) shifts_x[nx++] = box_.lengthX();
+        else if (p.x() + r > box_.max.x()) shifts_x[nx++] = -box_.lengthX();
       }
+      if (box_.wrap_z) {
+        if (p.z() - r < box_.min.z()) shifts_z[nz++] = box_.lengthZ();
+        else if (p.z() + r > box_.max.z()) shifts_z[nz++] = -box_.lengthZ();
+      }
+      for (int a = 0; a < nx; ++a) {
+        for (int b = 0; b < nz; ++b) {
+          const Vec3 c = p + Vec3(shifts_x[a], 0, shifts_z[b]);
+          q.image = c;
+          broadphase_.aabbTest(detail::toBullet(c - Vec3::Constant(r)),
+                               detail::toBullet(c + Vec3::Constant(r)), q);
+        }
+      }
+    };
+    // With a cap: try the bird's first radius; if it sees `cap` birds there, those include its
+    // k nearest (cap >= k) and n_i >= cap, so the result equals the full query's. The first
+    // radius shrinks after a success and grows after a miss (deterministic per bird).
+    bool done = false;
+    float& first = first_radius_[i];
+    if (cap > 0 && first < params_.radius) {
+      pass(first);
+      done = q.visible >= cap;
+      first = done ? std::max(0.2f * float(params_.radius), 0.95f * first)
+                   : std::min(float(params_.radius), 1.25f * first);
     }
+    if (!done) pass(params_.radius);
     out.count[i] = std::int8_t(q.count);
-    out.visible[i] = q.visible;
+    out.visible[i] = cap > 0 ? std::min(q.visible, cap) : q.visible;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -50,7 +51,15 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
   inst->flock_ = std::make_unique<Flock>(world, scene.flightParams(), w.wind);
   Flock& flock = *inst->flock_;
   flock.setPeriodicBox(box);
-  flock.enableNeighbourSearch(scene.neighbourParams());
+  // n_i matters only up to B (the boundary weight is 0 from there on), and not at all for
+  // Reynolds or without the boundary term: count up to what is used.
+  NeighbourParams neighbours = scene.neighbourParams();
+  const bool boundary_used = scene.simulation.model == "flock2" && scene.social.boundary > 0 &&
+                             scene.social.boundary_size > 0;
+  neighbours.count_cap =
+      std::max({1, neighbours.neighbours,
+                boundary_used ? int(std::ceil(scene.social.boundary_size)) : 0});
+  flock.enableNeighbourSearch(neighbours);
   flock.setThreads(threads);
   if (scene.simulation.model == "reynolds") {
     inst->reynolds_ = std::make_unique<ReynoldsPerception>(

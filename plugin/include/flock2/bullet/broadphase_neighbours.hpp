@@ -46,6 +46,7 @@ class BroadphaseNeighbourSearch {
   double cos_half_fov_;
   std::vector<std::uint64_t> keys_;   // scratch: (grid cell << 32 | bird) per bird
   std::vector<std::int32_t> order_;   // scratch: query order
+  std::vector<float> first_radius_;   // per bird: radius of the capped first query [m]
 };
 
 }  // namespace flock2

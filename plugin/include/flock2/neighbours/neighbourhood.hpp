@@ -15,6 +15,10 @@ struct NeighbourParams {
   int neighbours = 7;      ///< N_topo, topological neighbours used by the social terms, Appendix A
   double radius = 10.0;    ///< R [m], visual support radius, section 3
   double field_of_view = 290.0 * 3.14159265358979323846 / 180.0;  ///< fov [rad], full cone, App. A
+  /// Count visible birds only up to this many (0 = count them all). The boundary term needs n_i
+  /// only up to B, so Flock2 scenes set max(B, neighbours): a bird that sees that many inside a
+  /// smaller radius is then found without the full +-R query, with the same result.
+  int count_cap = 0;
 };
 
 /// The most neighbours a bird may track (NeighbourParams::neighbours <= kMaxNeighbours).
@@ -25,7 +29,8 @@ struct Neighbourhood {
   /// Up to kMaxNeighbours nearest visible birds of bird i, nearest first (ties by index).
   std::vector<std::array<std::int32_t, kMaxNeighbours>> nearest;
   std::vector<std::int8_t> count;     ///< how many entries of nearest[i] are valid
-  std::vector<std::int32_t> visible;  ///< n_i: visible birds within R (all of them, not just k)
+  /// n_i: visible birds within R (all of them, not just k), or count_cap if that is smaller.
+  std::vector<std::int32_t> visible;
 
   std::size_t size() const { return count.size(); }
   /// Set-up only: sizes the arrays for `n` birds.
