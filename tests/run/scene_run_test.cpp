@@ -98,6 +98,21 @@ TEST_F(SceneRunTest, TheResolvedSceneReproducesTheRun) {
   EXPECT_EQ(slurp(again / "series.csv"), slurp(one_ / "series.csv"));
 }
 
+TEST(SceneRun, ResultsDoNotDependOnTheBroadphaseMargin) {
+  const Scene scene = parseScene(kScene, "inline.toml", std::vector<std::string>{
+                                                            "simulation.duration=2.0",
+                                                            "flock.0.count=200"});
+  const fs::path a = scratch("margin-a"), b = scratch("margin-b");
+  RunOptions options{a, 2, {}};
+  options.dbvt_margin = 0.05;  // Bullet's default
+  runScene(scene, options);
+  options.out_dir = b;
+  options.dbvt_margin = 0.5;
+  runScene(scene, options);
+  EXPECT_EQ(slurp(a / "final_state.csv"), slurp(b / "final_state.csv"));
+  EXPECT_EQ(slurp(a / "series.csv"), slurp(b / "series.csv"));
+}
+
 TEST_F(SceneRunTest, FiveHundredBirdsStayFiniteAboveGroundAndApart) {
   std::vector<std::string> header;
   const auto series = readCsv(one_ / "series.csv", header);

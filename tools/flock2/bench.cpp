@@ -50,9 +50,11 @@ double elapsed(std::chrono::steady_clock::time_point since) {
 
 int runBench(const BenchOptions& o) {
   const int threads = o.threads > 0 ? o.threads : omp_get_num_procs();
+  if (o.dbvt_margin >= 0) gDbvtMargin = btScalar(o.dbvt_margin);
   const std::string cpu = cpuModel();
-  std::printf("flock2 bench %s: %d settle + %d timed steps at dt 5 ms, %d threads, %s\n", kVersion,
-              o.settle_steps, o.steps, threads, cpu.c_str());
+  std::printf("flock2 bench %s: %d settle + %d timed steps at dt 5 ms, %d threads, dbvt margin "
+              "%.2f m, %s\n",
+              kVersion, o.settle_steps, o.steps, threads, double(gDbvtMargin), cpu.c_str());
   std::printf("%7s %9s %9s %11s %11s %9s %10s %14s\n", "birds", "ms/step", "bullet", "neighbours",
               "perception", "flight", "other", "bird-steps/s");
   std::ofstream csv;
@@ -64,7 +66,7 @@ int runBench(const BenchOptions& o) {
       return 1;
     }
     if (fresh) {
-      csv << "date,version,cpu,threads,birds,settle_steps,steps,ms_per_step,bullet_ms,"
+      csv << "date,version,cpu,threads,dbvt_margin_m,birds,settle_steps,steps,ms_per_step,bullet_ms,"
              "neighbours_ms,perception_ms,flight_ms,other_ms,bird_steps_per_s\n";
     }
   }
@@ -97,7 +99,8 @@ int runBench(const BenchOptions& o) {
     std::printf("%7d %9.2f %9.2f %11.2f %11.2f %9.2f %10.2f %14.3g\n", n, step, bullet, neighbours,
                 perception, flight, other, rate);
     if (csv) {
-      csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << n << ','
+      csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin << ','
+          << n << ','
           << o.settle_steps << ',' << o.steps << ',' << step << ',' << bullet << ','
           << neighbours << ',' << perception << ',' << flight << ',' << other << ',' << rate
           << '\n';

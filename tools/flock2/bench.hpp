@@ -13,6 +13,7 @@ struct BenchOptions {
   int steps = 200;          ///< timed steps
   int threads = 0;          ///< 0 = all cores
   std::string csv;          ///< append results here (empty = do not write)
+  double dbvt_margin = -1;  ///< Bullet's gDbvtMargin [m] for the run (< 0: Bullet's 0.05)
 };
 
 /// Runs the benchmark and prints a table. Returns the exit code.

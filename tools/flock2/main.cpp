@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
                                                 "depend on it")
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+  run_cmd->add_option("--dbvt-margin", run.dbvt_margin,
+                      "Bullet's gDbvtMargin [m]; results do not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 
   flock2::cli::BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Time fixed scenes: ms per step by stage and "
@@ -57,6 +61,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "Threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   bench_cmd->add_option("--csv", bench.csv, "Append the results to this CSV file");
+  bench_cmd->add_option("--dbvt-margin", bench.dbvt_margin,
+                        "Bullet's gDbvtMargin [m] (default: Bullet's 0.05)")
+      ->check(CLI::NonNegativeNumber);
 
   flock2::cli::EnergyOptions energy;
   CLI::App* energy_cmd = app.add_subcommand(

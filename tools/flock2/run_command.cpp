@@ -25,6 +25,7 @@ int runCommand(const RunCommandOptions& o) {
   run.out_dir = o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.scene).stem()
                               : std::filesystem::path(o.out);
   run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
+  run.dbvt_margin = o.dbvt_margin;
   const bool tty = isatty(fileno(stderr));
   if (!o.quiet) {
     run.progress = [tty](const RunProgress& p) {

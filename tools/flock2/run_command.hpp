@@ -14,6 +14,7 @@ struct RunCommandOptions {
   std::string out;                 ///< --out; default out/<scene name>
   int threads = 0;                 ///< --threads; 0 = all cores
   bool quiet = false;              ///< no progress line
+  double dbvt_margin = 0.5;        ///< --dbvt-margin [m]
 };
 
 /// Loads, runs and reports. Returns the exit code: 0 done, 2 bad scene or options, 1 failure.

@@ -51,6 +51,11 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   }
   writeText(options.out_dir / "scene.toml", resolvedSceneToml(scene));
 
+  struct MarginScope {  // sets gDbvtMargin for the run, restores it on the way out
+    btScalar saved = gDbvtMargin;
+    explicit MarginScope(double m) { gDbvtMargin = btScalar(m); }
+    ~MarginScope() { gDbvtMargin = saved; }
+  } margin(options.dbvt_margin);
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;

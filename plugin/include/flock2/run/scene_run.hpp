@@ -24,6 +24,11 @@ struct RunOptions {
   int threads = 1;                ///< flock threads; the outputs do not depend on it
   /// Called about once per wall second and at the end (may be empty).
   std::function<void(const RunProgress&)> progress;
+  /// Bullet's gDbvtMargin for the run [m] (a process-wide Bullet global, restored afterwards).
+  /// 0.5 instead of Bullet's 0.05 stops birds moving 5 cm a step from leaving their fattened
+  /// broadphase leaves every other step (notes/bullet-notes.md 3.4); it changes no result, since
+  /// neighbour tests are exact, and cuts Bullet's step by 40 % at 5,000 birds.
+  double dbvt_margin = 0.5;
 };
 
 /// What a finished run measured.
