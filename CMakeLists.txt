@@ -18,6 +18,7 @@ include(CMakePackageConfigHelpers)
 # Bullet through pkg-config, single precision (notes/bullet-notes.md section 4).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)

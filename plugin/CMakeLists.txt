@@ -14,6 +14,7 @@ add_library(flock2
   src/scene/scene_world.cpp
   src/analysis/flock_metrics.cpp
   src/analysis/energy.cpp
+  src/analysis/spectrum.cpp
   src/io/csv_writer.cpp
   src/run/scene_run.cpp
   src/bullet/broadphase_neighbours.cpp
@@ -27,7 +28,7 @@ target_include_directories(flock2 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -11,6 +11,7 @@ add_executable(flock2_tests
   scene/scene_loader_test.cpp
   analysis/flock_metrics_test.cpp
   analysis/energy_test.cpp
+  analysis/spectrum_test.cpp
   run/scene_run_test.cpp
   bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp

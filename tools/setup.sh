@@ -10,7 +10,8 @@ packages=(
   libgtest-dev        # GoogleTest, the test suite
   libcli11-dev        # CLI11, the command line
   libtomlplusplus-dev # toml++, scene files
-  gnuplot-nox         # PNG figures (flock2 energy)
+  gnuplot-nox         # PNG figures (flock2 energy, spectra)
+  libfftw3-dev        # FFTW3, the STFT of the frequency analysis
 )
 
 missing=()
