@@ -91,13 +91,14 @@ TEST(SpectralEvents, FindsPlantedPeaksAndNoneInALine) {
     for (double c : {3.0, 7.0, 12.0}) se += 20 * std::exp(-std::pow((t - c) / 0.2, 2));
     peaks.push_back({t, se, 0, 0});
   }
-  EXPECT_TRUE(findSpectralEvents(line, 0, 0.01).empty());
-  const auto e = findSpectralEvents(peaks, 0, 0.01);
+  EXPECT_TRUE(findSpectralEvents(line, 0, 0.01).events.empty());
+  EXPECT_NEAR(findSpectralEvents(line, 0, 0.01).slope, 2.0, 1e-9);
+  const auto e = findSpectralEvents(peaks, 0, 0.01).events;
   ASSERT_EQ(e.size(), 3u);
   EXPECT_NEAR(e[0].time, 3.0, 0.05);
   EXPECT_NEAR(e[1].time, 7.0, 0.05);
   EXPECT_NEAR(e[2].time, 12.0, 0.05);
-  EXPECT_TRUE(findSpectralEvents(peaks, 0, 0.5).empty());  // above every peak's deviation
+  EXPECT_TRUE(findSpectralEvents(peaks, 0, 0.5).events.empty());  // above every peak's deviation
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "flock2/run/scene_run.hpp"
+#include "plots.hpp"
 #include "flock2/scene/scene_loader.hpp"
 
 namespace flock2::cli {
@@ -59,9 +60,27 @@ int runCommand(const RunCommandOptions& o) {
                 scene.simulation.duration, m.mean_speed, m.polarization,
                 m.largest_cluster_fraction, m.subflocks, m.mean_nn_distance, m.extent[0],
                 m.extent[1], m.extent[2], m.boundary_fraction);
-    std::printf("outputs: %s/{scene.toml, series.csv%s%s}\n", run.out_dir.string().c_str(),
+    if (scene.output.energy) {
+      const PowerTerms& e = r.energy;
+      std::printf("energy over (%.1f, %.1f] s: P_lift %.3f W, P_drag %.3f W, P_accel %.5f W, "
+                  "P_turn %.5f W, P_mech %.3f W, speed %.3f m/s, induced power of turning %.4f W\n",
+                  scene.simulation.settle_time, scene.simulation.duration, e.lift, e.drag, e.accel,
+                  e.turn, e.mech, e.speed, e.induced_turn);
+    }
+    if (scene.output.spectrum) {
+      std::printf("spectrum from %.1f s: %d spectral events (> %.0f %% above trend), mean event SE "
+                  "%.4g, low band %.4g, high band %.4g (rad/s^2)^2; analysis %.1f %% of run time\n",
+                  scene.simulation.settle_time, r.spectral_events, 100 * scene.output.event_threshold,
+                  r.event_energy, r.low_band_energy, r.high_band_energy,
+                  100 * r.analysis_seconds / r.wall_seconds);
+      plotSpectrum(run.out_dir, o.scene, r.trend_slope, r.trend_intercept);
+    }
+    std::printf("outputs: %s/{scene.toml, series.csv%s%s%s%s}\n", run.out_dir.string().c_str(),
                 scene.output.final_state ? ", final_state.csv" : "",
-                scene.output.trajectory_every > 0 ? ", trajectory.csv" : "");
+                scene.output.trajectory_every > 0 ? ", trajectory.csv" : "",
+                scene.output.energy ? ", energy.csv, energy_birds.csv" : "",
+                scene.output.spectrum ? ", spectrum.csv, spectrogram.csv, events.csv, "
+                                        "spectrogram.png, se.png" : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -99,18 +99,19 @@ void FlockSpectrum::transform(int threads) {
   frames_.push_back(frame);
 }
 
-std::vector<SpectralEvent> findSpectralEvents(const std::vector<SpectrumFrame>& frames,
-                                              double start_time, double threshold) {
+SpectralEvents findSpectralEvents(const std::vector<SpectrumFrame>& frames, double start_time,
+                                  double threshold) {
   std::vector<double> t, se;
   for (const SpectrumFrame& f : frames) {
     if (f.time >= start_time) t.push_back(f.time), se.push_back(f.se);
   }
   const std::size_t n = se.size();
-  std::vector<SpectralEvent> events;
-  if (n < 3) return events;
+  SpectralEvents result;
+  if (n < 3) return result;
   std::vector<double> s(n);
   for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t lo = j >= 2 ? j - 2 : 0, hi = std::min(n - 1, j + 2);
+    const std::size_t half = std::min<std::size_t>({2, j, n - 1 - j});  // symmetric at the ends
+    const std::size_t lo = j - half, hi = j + half;
     double sum = 0;
     for (std::size_t k = lo; k <= hi; ++k) sum += se[k];
     s[j] = sum / double(hi - lo + 1);
@@ -121,14 +122,16 @@ std::vector<SpectralEvent> findSpectralEvents(const std::vector<SpectrumFrame>& 
   double cov = 0, var = 0;
   for (std::size_t j = 0; j < n; ++j) cov += (t[j] - mt) * (s[j] - ms), var += (t[j] - mt) * (t[j] - mt);
   const double slope = var > 0 ? cov / var : 0.0, intercept = ms - slope * mt;
+  result.slope = slope;
+  result.intercept = intercept;
   for (std::size_t j = 1; j + 1 < n; ++j) {
     if (!(s[j] > s[j - 1] && s[j] >= s[j + 1])) continue;
     const double trend = slope * t[j] + intercept;
     if (trend <= 0) continue;
     const double dev = (s[j] - trend) / trend;
-    if (dev > threshold) events.push_back({t[j], s[j], dev});
+    if (dev > threshold) result.events.push_back({t[j], s[j], dev});
   }
-  return events;
+  return result;
 }
 
 }  // namespace flock2

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "flock2/analysis/energy.hpp"
+#include "flock2/analysis/spectrum.hpp"
 #include "flock2/io/csv_writer.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/scene/scene_world.hpp"
@@ -110,6 +111,22 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   if (scene.output.energy) energy.emplace(flock.size());
   const long settle_steps = std::lround(scene.simulation.settle_time / dt);
 
+  // Frequency analysis: |alpha_i| from each body every step (sample rate 1/dt).
+  std::optional<FlockSpectrum> spectrum;
+  std::optional<CsvWriter> spectrum_csv, spectrogram_csv;
+  std::vector<double> samples(flock.size());
+  if (scene.output.spectrum) {
+    SpectrumParams sp;
+    sp.window = int(scene.output.spectrum_window);
+    sp.hop = int(scene.output.spectrum_hop);
+    spectrum.emplace(flock.size(), 1.0 / dt, sp, options.threads);
+    spectrum_csv.emplace(options.out_dir / "spectrum.csv",
+                         std::vector<std::string>{"time_s", "se_rad2ps4", "low_band_rad2ps4",
+                                                  "high_band_rad2ps4"});
+    spectrogram_csv.emplace(options.out_dir / "spectrogram.csv",
+                            std::vector<std::string>{"time_s", "frequency_hz", "power_rad2ps4"});
+  }
+
   record(0);
   if (trajectory) recordTrajectory(0);
   auto last_progress = Clock::now();
@@ -118,6 +135,21 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     world.stepSimulation(btScalar(dt), 1, btScalar(dt));
     result.step_seconds += seconds(t0);
     if (energy && step > settle_steps) energy->add(flock, dt);
+    if (spectrum) {
+      const auto a0 = Clock::now();
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        samples[i] = flock.telemetry(i).angular_acceleration.norm();
+      }
+      if (spectrum->add(samples, step * dt, options.threads)) {
+        const SpectrumFrame& f = spectrum->frames().back();
+        spectrum_csv->row({f.time, f.se, f.low, f.high});
+        const auto power = spectrum->lastPower();
+        for (std::size_t k = 0; k < power.size(); ++k) {
+          spectrogram_csv->row({f.time, k * spectrum->binHz(), power[k]});
+        }
+      }
+      result.analysis_seconds += seconds(a0);
+    }
     if (step % series_every == 0) record(step);
     if (trajectory && step % scene.output.trajectory_every == 0) recordTrajectory(step);
     if (options.progress && seconds(last_progress) >= 1.0) {
@@ -157,6 +189,27 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     mean.row(powerValues(energy->flockMean()));
     result.energy = energy->flockMean();
     result.energy_samples = energy->samples();
+  }
+  if (spectrum) {
+    spectrum_csv->flush();
+    spectrogram_csv->flush();
+    const SpectralEvents found =
+        findSpectralEvents(spectrum->frames(), scene.simulation.settle_time, scene.output.event_threshold);
+    const auto& events = found.events;
+    result.trend_slope = found.slope;
+    result.trend_intercept = found.intercept;
+    CsvWriter out(options.out_dir / "events.csv", {"time_s", "se_rad2ps4", "deviation_percent"});
+    for (const SpectralEvent& e : events) {
+      out.row({e.time, e.se, 100 * e.deviation});
+      result.event_energy += e.se / double(events.size());
+    }
+    result.spectral_events = int(events.size());
+    long frames = 0;
+    for (const SpectrumFrame& f : spectrum->frames()) {
+      if (f.time < scene.simulation.settle_time) continue;
+      result.low_band_energy += f.low, result.high_band_energy += f.high, ++frames;
+    }
+    if (frames) result.low_band_energy /= double(frames), result.high_band_energy /= double(frames);
   }
   result.steps = steps;
   result.stages = flock.stageTimes();

@@ -466,6 +466,10 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   output.number("series_interval", s.output.series_interval, above(0), " s");
   output.boolean("final_state", s.output.final_state);
   output.boolean("energy", s.output.energy);
+  output.boolean("spectrum", s.output.spectrum);
+  output.integer("spectrum_window", s.output.spectrum_window, 8, 1 << 16, " samples");
+  output.integer("spectrum_hop", s.output.spectrum_hop, 1, 1 << 16, " samples");
+  output.number("event_threshold", s.output.event_threshold, above(0), "");
   output.integer("trajectory_every", s.output.trajectory_every, 0, 1'000'000'000, " steps");
   output.number("cluster_distance", s.output.cluster_distance, above(0), " m");
   output.integer("min_subflock", s.output.min_subflock, 1, 1'000'000'000, " birds");
@@ -619,6 +623,10 @@ std::string resolvedSceneToml(const Scene& s) {
   num("series_interval", s.output.series_interval);
   boolean("final_state", s.output.final_state);
   boolean("energy", s.output.energy);
+  boolean("spectrum", s.output.spectrum);
+  integer("spectrum_window", s.output.spectrum_window);
+  integer("spectrum_hop", s.output.spectrum_hop);
+  num("event_threshold", s.output.event_threshold);
   integer("trajectory_every", s.output.trajectory_every);
   num("cluster_distance", s.output.cluster_distance);
   integer("min_subflock", s.output.min_subflock);

@@ -78,11 +78,20 @@ struct SpectralEvent {
   double deviation = 0;  ///< (SE - trend) / trend at the peak
 };
 
+/// Spectral events and the trend line they were measured against.
+struct SpectralEvents {
+  std::vector<SpectralEvent> events;
+  double slope = 0;      ///< trend of the smoothed SE [(rad/s^2)^2 / s]
+  double intercept = 0;  ///< trend at t = 0
+};
+
 /// Finds events in `frames` from `start_time` on: SE is smoothed with a centred 5-frame moving
-/// average; a straight trend line is fitted to it by least squares; an event is a local maximum
+/// average (narrower, still centred, at the two ends); a straight trend line is fitted to it by least squares; an event is a local maximum
 /// of the smoothed SE (greater than its left neighbour, not less than its right) that lies more
 /// than `threshold` (0.01 for Fig. 8, 0.03 for Appendix B) above the line, relative to the line.
-std::vector<SpectralEvent> findSpectralEvents(const std::vector<SpectrumFrame>& frames,
-                                              double start_time, double threshold);
+/// (The paper's "positive curvature" peaks; the author's program used a 5-point shape test and an
+/// absolute threshold on a dB scale instead, notes/flock2-reference.md 7.4.)
+SpectralEvents findSpectralEvents(const std::vector<SpectrumFrame>& frames, double start_time,
+                                  double threshold);
 
 }  // namespace flock2

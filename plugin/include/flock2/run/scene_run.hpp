@@ -40,6 +40,13 @@ struct RunResult {
   FlockMetrics last;        ///< the metrics of the last time-series row
   PowerTerms energy;        ///< flock means over [settle_time, duration] (output.energy)
   long energy_samples = 0;  ///< steps in the energy window
+  // Frequency analysis (output.spectrum), over frames from settle_time on.
+  int spectral_events = 0;      ///< peaks of SE(t) above output.event_threshold
+  double event_energy = 0;      ///< mean SE at those peaks [(rad/s^2)^2]
+  double low_band_energy = 0;   ///< mean low-band power per frame
+  double high_band_energy = 0;  ///< mean high-band power per frame
+  double analysis_seconds = 0;  ///< wall time spent in the frequency analysis [s]
+  double trend_slope = 0, trend_intercept = 0;  ///< the events' trend line of SE(t)
 };
 
 /// The columns of series.csv, in order.
@@ -52,7 +59,9 @@ const std::vector<std::string>& seriesColumns();
 /// - final_state.csv: every bird at the end (if output.final_state);
 /// - trajectory.csv: every bird every output.trajectory_every steps (if > 0);
 /// - energy.csv, energy_birds.csv: the flock means and each bird's means of the power terms
-///   over (settle_time, duration] (if output.energy).
+///   over (settle_time, duration] (if output.energy);
+/// - spectrum.csv (time, SE, low and high band per frame), spectrogram.csv (time, frequency,
+///   power) and events.csv (spectral events from settle_time on) (if output.spectrum).
 /// Throws std::runtime_error if an output cannot be written.
 RunResult runScene(const Scene& scene, const RunOptions& options);
 

@@ -56,6 +56,10 @@ struct OutputSettings {
   double series_interval = 0.1;    ///< time-series row interval [s]
   bool final_state = true;         ///< write every bird's final state
   bool energy = false;             ///< write the energy analysis over [settle_time, duration]
+  bool spectrum = false;           ///< run the frequency analysis (paper section 3.2)
+  std::int64_t spectrum_window = 512;  ///< STFT window N [samples], Appendix A
+  std::int64_t spectrum_hop = 8;   ///< samples between transforms (see SpectrumParams::hop)
+  double event_threshold = 0.01;   ///< spectral events: SE this far above its trend (1 %, Fig. 8)
   std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
   /// Birds this close [m] are linked into one cluster. Ours: 5 m, half the visual radius R and
   /// about twice the 2-3 m nearest-neighbour spacing these flocks settle at.
