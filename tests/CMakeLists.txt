@@ -62,3 +62,9 @@ add_test(NAME cli.energy_small COMMAND ${CMAKE_COMMAND}
   -DFLOCK2=$<TARGET_FILE:flock2-cli> -DSCENES=${PROJECT_SOURCE_DIR}/scenes
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/energy-small -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_energy.cmake)
 set_tests_properties(cli.energy_small PROPERTIES PASS_REGULAR_EXPRESSION "energy outputs complete")
+
+# flock2 waves end to end on small flocks: both spectra, events and figures.
+add_test(NAME cli.waves_small COMMAND ${CMAKE_COMMAND}
+  -DFLOCK2=$<TARGET_FILE:flock2-cli> -DSCENES=${PROJECT_SOURCE_DIR}/scenes
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/waves-small -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_waves.cmake)
+set_tests_properties(cli.waves_small PROPERTIES PASS_REGULAR_EXPRESSION "waves outputs complete")

@@ -1,14 +1,13 @@
 #include "energy_command.hpp"
 
-#include <omp.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
-#include "flock2/run/scene_run.hpp"
-#include "flock2/scene/scene_loader.hpp"
+#include "plots.hpp"
+#include "scene_set.hpp"
 
 namespace flock2::cli {
 namespace {
@@ -57,7 +56,7 @@ std::string num(double v) {
 
 void writePlots(const fs::path& out, bool quiet) {
   const fs::path script = out / "figures.gp";
-  std::ofstream gp(script);
+  std::ostringstream gp;
   const std::string d = out.string();
   gp << "set datafile separator ','\nset terminal pngcairo size 1000,700 font ',11'\n"
      << "set key top left\nset grid\n"
@@ -78,48 +77,22 @@ void writePlots(const fs::path& out, bool quiet) {
        << "     '' every ::1 using 7:13 with points pt 1 ps 0.4 lc rgb '#1f77b4' title 'induced power of turning'\n";
   }
   gp << "unset multiplot\n";
-  gp.close();
-  const std::string cmd = "gnuplot '" + script.string() + "'" + (quiet ? " 2>/dev/null" : "");
-  if (std::system(cmd.c_str()) != 0) {
-    std::fprintf(stderr, "warning: gnuplot failed or is missing (tools/setup.sh installs "
-                         "gnuplot-nox); the figures were not drawn, the CSVs are there\n");
-  }
+  (void)quiet;
+  runGnuplot(script, gp.str());
 }
 
 }  // namespace
 
 int runEnergy(const EnergyOptions& o) {
-  std::vector<Scene> scenes;
-  for (const Column& c : kColumns) {
-    std::vector<std::string> sets = o.sets;
-    sets.push_back("output.energy=true");
-    try {
-      scenes.push_back(loadScene(fs::path(o.scenes) / (std::string(c.scene) + ".toml"), sets));
-    } catch (const SceneError& e) {
-      for (const std::string& m : e.messages()) std::fprintf(stderr, "error: %s\n", m.c_str());
-      return 2;
-    }
-  }
-  const fs::path out(o.out);
+  std::vector<SetMember> members;
+  for (const Column& c : kColumns) members.push_back({c.scene, c.title});
+  const auto scenes = loadSet(o.scenes, members, o.sets, "output.energy=true");
+  if (!scenes) return 2;
+  const auto results = runSet(*scenes, members, o.out, o.threads, o.quiet);
+  if (!results) return 1;
   std::vector<PowerTerms> means;
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    RunOptions run;
-    run.out_dir = out / kColumns[i].scene;
-    run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
-    const std::string title = kColumns[i].title;
-    if (!o.quiet) {
-      run.progress = [title](const RunProgress& p) {
-        std::fprintf(stderr, "energy: %s: t = %.1f / %.1f s, %.0f s elapsed\n", title.c_str(),
-                     p.time, p.duration, p.wall_seconds);
-      };
-    }
-    try {
-      means.push_back(runScene(scenes[i], run).energy);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return 1;
-    }
-  }
+  for (const RunResult& r : *results) means.push_back(r.energy);
+  const fs::path out(o.out);
   // table.csv and table.md
   std::ofstream csv(out / "table.csv"), md(out / "table.md");
   csv << "quantity,unit,flock2_torque,flock2_kinematic,reynolds,paper_flock2,paper_reynolds\n";
@@ -139,8 +112,8 @@ int runEnergy(const EnergyOptions& o) {
     md << " | " << (paper ? num(kColumns[0].paper[r]) : "–") << " | "
        << (paper ? num(kColumns[2].paper[r]) : "–") << " |\n";
   }
-  md << "\n" << scenes[0].birdCount() << " birds per model; means over birds of each bird's mean over ("
-     << scenes[0].simulation.settle_time << ", " << scenes[0].simulation.duration
+  md << "\n" << (*scenes)[0].birdCount() << " birds per model; means over birds of each bird's mean over ("
+     << (*scenes)[0].simulation.settle_time << ", " << (*scenes)[0].simulation.duration
      << "] s. Paper: Table 1 (its Flock2 figure comes from the author's program, whose steering "
         "is kinematic).\n";
   csv.close();

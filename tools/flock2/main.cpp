@@ -8,6 +8,7 @@
 #include "bench.hpp"
 #include "demo.hpp"
 #include "energy_command.hpp"
+#include "waves_command.hpp"
 #include "run_command.hpp"
 #include "flock2/version.hpp"
 
@@ -76,6 +77,17 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   energy_cmd->add_flag("--quiet", energy.quiet, "No progress lines");
 
+  flock2::cli::WavesOptions waves;
+  CLI::App* waves_cmd = app.add_subcommand(
+      "waves", "Regenerate the paper's Fig. 8 pair: frequency analysis of Flock2 and Reynolds, "
+               "10,000 birds, 40 s");
+  waves_cmd->add_option("--scenes", waves.scenes, "Folder with waves-*.toml")->capture_default_str();
+  waves_cmd->add_option("--out", waves.out, "Output folder")->capture_default_str();
+  waves_cmd->add_option("--set", waves.sets, "Override a key in both scenes")->take_all();
+  waves_cmd->add_option("--threads", waves.threads, "Threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  waves_cmd->add_flag("--quiet", waves.quiet, "No progress lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,6 +97,7 @@ int main(int argc, char** argv) {
   if (*run_cmd) return flock2::cli::runCommand(run);
   if (*bench_cmd) return flock2::cli::runBench(bench);
   if (*energy_cmd) return flock2::cli::runEnergy(energy);
+  if (*waves_cmd) return flock2::cli::runWaves(waves);
   std::printf("%s", app.help().c_str());
   return 0;
 }
