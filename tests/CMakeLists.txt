@@ -68,3 +68,20 @@ add_test(NAME cli.waves_small COMMAND ${CMAKE_COMMAND}
   -DFLOCK2=$<TARGET_FILE:flock2-cli> -DSCENES=${PROJECT_SOURCE_DIR}/scenes
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/waves-small -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_waves.cmake)
 set_tests_properties(cli.waves_small PROPERTIES PASS_REGULAR_EXPRESSION "waves outputs complete")
+
+# Command-line mistakes are one-line errors with exit code 2 (checked by tests/run/check_exit.cmake).
+foreach(case
+    "unknown_flag|run;--frobnicate"
+    "missing_value|run;scenes/quick.toml;--seed"
+    "set_unknown_key|run;scenes/quick.toml;--set;social.boundry=1"
+    "set_wrong_type|run;scenes/quick.toml;--set;social.fov=wide"
+    "scene_is_folder|run;scenes"
+    "unwritable_out|run;scenes/quick.toml;--out;/proc/flock2-out")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(REMOVE_AT parts 0)
+  string(REPLACE ";" "," args "${parts}")
+  add_test(NAME cli.exit2_${name} COMMAND ${CMAKE_COMMAND} -DFLOCK2=$<TARGET_FILE:flock2-cli>
+    -DARGS=${args} -DWORKDIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_exit.cmake)
+  set_tests_properties(cli.exit2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "exit 2: error: ")
+endforeach()

@@ -90,8 +90,16 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Unknown flags, missing values, bad numbers: one line naming the problem, exit code 2.
+    std::fprintf(stderr, "error: %s (see flock2 --help)\n", e.what());
+    return 2;
   }
   if (*demo_cmd) return flock2::cli::runDemo(demo);
   if (*run_cmd) return flock2::cli::runCommand(run);

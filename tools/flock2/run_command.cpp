@@ -27,6 +27,20 @@ int runCommand(const RunCommandOptions& o) {
                               : std::filesystem::path(o.out);
   run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
   run.dbvt_margin = o.dbvt_margin;
+  {  // An output folder that cannot be written is a usage error, found before the run.
+    std::error_code ec;
+    std::filesystem::create_directories(run.out_dir, ec);
+    const auto probe = run.out_dir / ".flock2-write-test";
+    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "error: %s: cannot write the output folder%s%s; pass --out with a "
+                           "writable folder\n",
+                   run.out_dir.string().c_str(), ec ? " (" : "", ec ? (ec.message() + ")").c_str() : "");
+      return 2;
+    }
+    std::fclose(f);
+    std::filesystem::remove(probe, ec);
+  }
   const bool tty = isatty(fileno(stderr));
   if (!o.quiet) {
     run.progress = [tty](const RunProgress& p) {
