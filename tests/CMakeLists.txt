@@ -71,7 +71,7 @@ set_tests_properties(cli.waves_small PROPERTIES PASS_REGULAR_EXPRESSION "waves o
 
 # Command-line mistakes are one-line errors with exit code 2 (checked by tests/run/check_exit.cmake).
 foreach(case
-    "unknown_flag|run;--frobnicate"
+    "unknown_flag|run;scenes/quick.toml;--frobnicate"
     "missing_value|run;scenes/quick.toml;--seed"
     "set_unknown_key|run;scenes/quick.toml;--set;social.boundry=1"
     "set_wrong_type|run;scenes/quick.toml;--set;social.fov=wide"
