@@ -69,6 +69,14 @@ add_test(NAME cli.waves_small COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/waves-small -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_waves.cmake)
 set_tests_properties(cli.waves_small PROPERTIES PASS_REGULAR_EXPRESSION "waves outputs complete")
 
+# An unstable scene (attitude servo far faster than the step can integrate) stops with the bird,
+# step, time and quantity that went non-finite, exit code 1.
+add_test(NAME cli.non_finite_stops COMMAND ${CMAKE_COMMAND} -DFLOCK2=$<TARGET_FILE:flock2-cli>
+  -DARGS=run,scenes/quick.toml,--quiet,--out,${CMAKE_CURRENT_BINARY_DIR}/run-unstable,--set,flight.attitude_bandwidth=400,simulation.duration=5,simulation.settle_time=1
+  -DWORKDIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_exit.cmake)
+set_tests_properties(cli.non_finite_stops PROPERTIES PASS_REGULAR_EXPRESSION
+  "exit 1: .*the run stopped: non-finite [a-z ]+ of bird [0-9]+ at step [0-9]+ \\(t = ")
+
 # Command-line mistakes are one-line errors with exit code 2 (checked by tests/run/check_exit.cmake).
 foreach(case
     "unknown_flag|run;scenes/quick.toml;--frobnicate"

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -171,6 +172,30 @@ TEST(Flock, WorldGravityIsLeftToTheCallersBodies) {
   EXPECT_NEAR(rock.getLinearVelocity().y(), -10.0, 1e-3);                    // still falls
   EXPECT_NEAR(flock.body(0).getCenterOfMassPosition().y(), 50.0, 0.01);     // bird still flies
   w.world.removeRigidBody(&rock);
+}
+
+// A demand source that breaks one bird after a while.
+class PoisonedDemand final : public TurnDemandSource {
+ public:
+  void computeDemands(const SubstepView& view, std::span<TurnDemand> d) override {
+    for (TurnDemand& x : d) x = {};
+    if (view.time > 0.5) d[2].yaw = std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+TEST(Flock, NonFiniteValuesAreCaughtNamingBirdStepAndQuantity) {
+  testing::TestWorld w;
+  Flock flock(w.world, FlightParams{});
+  PoisonedDemand poison;
+  flock.setDemandSource(&poison);
+  for (int i = 0; i < 4; ++i) flock.addBird({Vec3(0, 50, 5.0 * i), Vec3(10, 0, 0)});
+  for (int i = 0; i < 200 && !flock.fault().set; ++i) step(w);
+  ASSERT_TRUE(flock.fault().set);
+  EXPECT_EQ(flock.fault().bird, 2u);
+  EXPECT_STREQ(flock.fault().quantity, "torque");
+  EXPECT_EQ(flock.fault().substep, 101);  // the first substep after t = 0.5 s
+  EXPECT_EQ(flock.fault().message(), "non-finite torque of bird 2 at step 101 (t = 0.505 s)");
+  EXPECT_TRUE(std::isfinite(flock.body(2).getLinearVelocity().x()));  // nothing bad was applied
 }
 
 TEST(Flock, RejectsAVerticalSpawnVelocity) {

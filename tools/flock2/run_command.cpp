@@ -95,6 +95,9 @@ int runCommand(const RunCommandOptions& o) {
                 scene.output.energy ? ", energy.csv, energy_birds.csv" : "",
                 scene.output.spectrum ? ", spectrum.csv, spectrogram.csv, events.csv, "
                                         "spectrogram.png, se.png" : "");
+  } catch (const NonFiniteError& e) {
+    std::fprintf(stderr, "\nerror: the run stopped: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

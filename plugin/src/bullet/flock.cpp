@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,6 +57,7 @@ std::size_t Flock::addBird(const BirdSpawn& spawn) {
   previous_angular_velocity_.resize(n, Vec3::Zero());
   demands_.resize(n);
   social_forces_.resize(n, Vec3::Zero());
+  bad_.resize(n, 0);
   telemetry_.resize(n);
   if (search_) neighbourhood_.resize(n);
   return n - 1;
@@ -70,6 +72,13 @@ void Flock::enableNeighbourSearch(const NeighbourParams& params) {
 void Flock::setPeriodicBox(const PeriodicBox& box) {
   box_ = box;
   if (search_) enableNeighbourSearch(search_->params());
+}
+
+std::string FlockFault::message() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "non-finite %s of bird %zu at step %ld (t = %.4g s)", quantity,
+                bird, substep, time);
+  return buf;
 }
 
 void Flock::readState(FlockSnapshot& out) const {
@@ -187,9 +196,30 @@ void Flock::substep(double dt) {
       }
       t.velocity = state.velocity;
     }
+    // Non-finite guard: state first, then what the flock computed.
+    const std::uint8_t bad =
+        !snapshot_.position[i].allFinite()                                       ? 1
+        : !snapshot_.velocity[i].allFinite()                                     ? 2
+        : !snapshot_.orientation[i].coeffs().allFinite()                         ? 3
+        : !snapshot_.angular_velocity[i].allFinite()                             ? 4
+        : !t.flight.force.allFinite()                                            ? 5
+        : !t.flight.torque.allFinite()                                           ? 6
+                                                                                 : 0;
+    bad_[i] = bad;
     b.clearForces();
-    b.applyCentralForce(detail::toBullet(t.flight.force));
-    b.applyTorque(detail::toBullet(t.flight.torque));
+    if (bad == 0) {
+      b.applyCentralForce(detail::toBullet(t.flight.force));
+      b.applyTorque(detail::toBullet(t.flight.torque));
+    }
+  }
+  if (!fault_.set) {
+    static const char* kQuantity[] = {"", "position", "velocity", "orientation",
+                                      "angular velocity", "force", "torque"};
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (bad_[i] == 0) continue;
+      fault_ = {true, std::size_t(i), substeps_, time_, kQuantity[bad_[i]]};
+      break;
+    }
   }
   lap(clock, times_.fly);
   ++substeps_;

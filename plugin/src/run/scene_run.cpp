@@ -134,6 +134,12 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     const auto t0 = Clock::now();
     world.stepSimulation(btScalar(dt), 1, btScalar(dt));
     result.step_seconds += seconds(t0);
+    if (flock.fault().set) {
+      series.flush();
+      if (trajectory) trajectory->flush();
+      throw NonFiniteError(flock.fault().message() + "; outputs up to there are in " +
+                           options.out_dir.string());
+    }
     if (energy && step > settle_steps) energy->add(flock, dt);
     if (spectrum) {
       const auto a0 = Clock::now();

@@ -2,7 +2,9 @@
 // The Bullet adapter: a flock of birds as rigid bodies in a caller's btDiscreteDynamicsWorld,
 // flown every substep by forces and torques only.
 
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "flock2/bullet/broadphase_neighbours.hpp"
@@ -51,6 +53,18 @@ enum class Steering {
   /// moves the bird, plus a force holding the speed inside [force_min_speed, max_speed]; no
   /// aerodynamics or gravity act; a torque keeps the body along the velocity, wings level.
   kForces,
+};
+
+/// The first non-finite value the flock met (DESIGN.md 10: never silent NaNs).
+struct FlockFault {
+  bool set = false;
+  std::size_t bird = 0;   ///< lowest bird index that went bad in that substep
+  long substep = 0;       ///< substep number (0 = the first)
+  double time = 0;        ///< simulated time at the start of that substep [s]
+  const char* quantity = "";  ///< "position", "velocity", "orientation", "angular velocity",
+                              ///< "force" or "torque": the first bad one, in that order
+  /// "non-finite torque of bird 12 at step 345 (t = 1.725 s)".
+  std::string message() const;
 };
 
 /// What the flock computed for one bird in the last substep.
@@ -137,6 +151,10 @@ class Flock {
   /// Threads for the per-bird loops (>= 1).
   void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
   int threads() const { return threads_; }
+  /// The first non-finite state, force or torque met, checked for every bird every substep. From
+  /// then on the flock applies no force or torque to that bird; a caller should stop (runScene
+  /// throws NonFiniteError).
+  const FlockFault& fault() const { return fault_; }
   /// Wall time spent per stage so far.
   const StageTimes& stageTimes() const { return times_; }
   const FlightModel& model() const { return model_; }
@@ -170,6 +188,8 @@ class Flock {
   Neighbourhood neighbourhood_;
   int threads_ = 1;
   StageTimes times_;
+  FlockFault fault_;
+  std::vector<std::uint8_t> bad_;  // per bird: index into the quantity names + 1, 0 = fine
   long substeps_ = 0;
   double time_ = 0.0;
 };

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 
 #include "flock2/analysis/energy.hpp"
 #include "flock2/analysis/flock_metrics.hpp"
@@ -49,6 +50,12 @@ struct RunResult {
   double trend_slope = 0, trend_intercept = 0;  ///< the events' trend line of SE(t)
 };
 
+/// A run stopped by a non-finite value; the outputs written up to that step are complete CSV.
+class NonFiniteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The columns of series.csv, in order.
 const std::vector<std::string>& seriesColumns();
 
@@ -62,7 +69,9 @@ const std::vector<std::string>& seriesColumns();
 ///   over (settle_time, duration] (if output.energy);
 /// - spectrum.csv (time, SE, low and high band per frame), spectrogram.csv (time, frequency,
 ///   power) and events.csv (spectral events from settle_time on) (if output.spectrum).
-/// Throws std::runtime_error if an output cannot be written.
+/// Throws std::runtime_error if an output cannot be written, and NonFiniteError (after flushing
+/// the streamed outputs, so they end at the last good row) when a bird's state, force or torque
+/// turns non-finite.
 RunResult runScene(const Scene& scene, const RunOptions& options);
 
 }  // namespace flock2
