@@ -75,7 +75,7 @@ add_test(NAME cli.non_finite_stops COMMAND ${CMAKE_COMMAND} -DFLOCK2=$<TARGET_FI
   -DARGS=run,scenes/quick.toml,--quiet,--out,${CMAKE_CURRENT_BINARY_DIR}/run-unstable,--set,flight.attitude_bandwidth=400,simulation.duration=5,simulation.settle_time=1
   -DWORKDIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_exit.cmake)
 set_tests_properties(cli.non_finite_stops PROPERTIES PASS_REGULAR_EXPRESSION
-  "exit 1: .*the run stopped: non-finite [a-z ]+ of bird [0-9]+ at step [0-9]+ \\(t = ")
+  "exit 1: [^\n]*\n.*the run stopped: non-finite [a-z ]+ of bird [0-9]+ at step [0-9]+ \\(t = ")
 
 # Command-line mistakes are one-line errors with exit code 2 (checked by tests/run/check_exit.cmake).
 foreach(case
