@@ -8,6 +8,7 @@
 #include <random>
 
 #include "../bullet/convert.hpp"
+#include "flock2/scene/scene_loader.hpp"
 
 namespace flock2 {
 namespace {
@@ -98,6 +99,11 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
     }
   }
   return inst;
+}
+
+std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world,
+                                               const std::filesystem::path& path, int threads) {
+  return addSceneToWorld(world, loadScene(path), threads);
 }
 
 }  // namespace flock2

@@ -1,6 +1,7 @@
 #pragma once
 // Putting a scene into a caller's Bullet world.
 
+#include <filesystem>
 #include <memory>
 
 #include "flock2/bullet/flock.hpp"
@@ -37,6 +38,8 @@ class SceneInstance {
  private:
   friend std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld&, const Scene&,
                                                         int);
+  friend std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld&,
+                                                        const std::filesystem::path&, int);
   SceneInstance(btDiscreteDynamicsWorld& world, const Scene& scene);
 
   btDiscreteDynamicsWorld& world_;
@@ -56,5 +59,10 @@ class SceneInstance {
 /// that cannot be built (loadScene has already checked files it read).
 std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, const Scene& scene,
                                                int threads = 1);
+
+/// Loads the scene file `path` (loadScene, which throws SceneError for a bad file) and adds it
+/// to `world` as above.
+std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world,
+                                               const std::filesystem::path& path, int threads = 1);
 
 }  // namespace flock2
