@@ -38,8 +38,6 @@ class SceneInstance {
  private:
   friend std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld&, const Scene&,
                                                         int);
-  friend std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld&,
-                                                        const std::filesystem::path&, int);
   SceneInstance(btDiscreteDynamicsWorld& world, const Scene& scene);
 
   btDiscreteDynamicsWorld& world_;
