@@ -93,3 +93,8 @@ foreach(case
     -DARGS=${args} -DWORKDIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_exit.cmake)
   set_tests_properties(cli.exit2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "exit 2: error: ")
 endforeach()
+
+# SIGINT / SIGTERM mid-run: exit non-zero with a message, every file closed and parseable.
+add_test(NAME cli.interrupted_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_interrupt.sh
+  $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupted)
+set_tests_properties(cli.interrupted_run PROPERTIES PASS_REGULAR_EXPRESSION "interrupt outputs complete")

@@ -3,6 +3,8 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -11,6 +13,12 @@
 #include "flock2/scene/scene_loader.hpp"
 
 namespace flock2::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+}  // namespace
 
 int runCommand(const RunCommandOptions& o) {
   std::vector<std::string> sets = o.sets;
@@ -56,8 +64,18 @@ int runCommand(const RunCommandOptions& o) {
                o.scene.c_str(), static_cast<long long>(scene.birdCount()),
                scene.simulation.duration, scene.simulation.dt, run.threads,
                run.out_dir.string().c_str());
+  // Ctrl-C and SIGTERM finish the current step and close every file.
+  run.stop = &g_stop;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   try {
     const RunResult r = runScene(scene, run);
+    if (r.interrupted) {
+      std::fprintf(stderr, "\ninterrupted at t = %.3f s after %ld steps; the outputs up to there "
+                           "are complete in %s\n",
+                   r.steps * scene.simulation.dt, r.steps, run.out_dir.string().c_str());
+      return 130;
+    }
     const FlockMetrics& m = r.last;
     std::printf("done: %ld steps in %.1f s wall (%.2f ms per step, %.3g bird-steps/s)\n", r.steps,
                 r.wall_seconds, 1e3 * r.step_seconds / r.steps,

@@ -14,7 +14,8 @@ namespace flock2 {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
     : path_(path),
-      fd_(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)),
+      fd_(::open((path.string() + ".partial").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
+                 0644)),
       columns_(columns.size()) {
   if (fd_ < 0) {
     throw std::runtime_error(path.string() + ": cannot write (" + std::strerror(errno) + ")");
@@ -26,10 +27,19 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string>
 
 CsvWriter::~CsvWriter() {
   try {
-    flush();
+    close();
   } catch (...) {
   }
+}
+
+void CsvWriter::close() {
+  if (fd_ < 0) return;
+  flush();
   ::close(fd_);
+  fd_ = -1;
+  std::error_code ec;
+  std::filesystem::rename(path_.string() + ".partial", path_, ec);
+  if (ec) throw std::runtime_error(path_.string() + ": cannot rename into place (" + ec.message() + ")");
 }
 
 void CsvWriter::flush() {

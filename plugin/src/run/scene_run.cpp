@@ -34,10 +34,15 @@ double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// Writes `text` to `path` through a temporary name, so the file is whole or absent.
 void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  }
+  std::filesystem::rename(partial, path);
 }
 
 }  // namespace
@@ -130,7 +135,13 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   record(0);
   if (trajectory) recordTrajectory(0);
   auto last_progress = Clock::now();
+  long flown = 0;
   for (long step = 1; step <= steps; ++step) {
+    if (options.stop && options.stop->load()) {
+      result.interrupted = true;
+      break;
+    }
+    flown = step;
     const auto t0 = Clock::now();
     world.stepSimulation(btScalar(dt), 1, btScalar(dt));
     result.step_seconds += seconds(t0);
@@ -217,10 +228,12 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     }
     if (frames) result.low_band_energy /= double(frames), result.high_band_energy /= double(frames);
   }
-  result.steps = steps;
+  result.steps = result.interrupted ? flown : steps;
   result.stages = flock.stageTimes();
   result.wall_seconds = seconds(start);
-  if (options.progress) options.progress({steps * dt, steps * dt, result.wall_seconds});
+  if (options.progress && !result.interrupted) {
+    options.progress({steps * dt, steps * dt, result.wall_seconds});
+  }
   return result;
 }
 

@@ -9,9 +9,11 @@
 namespace flock2 {
 
 /// Writes a CSV file: one header row of column names (units in the names, e.g. "speed_mps"),
-/// then rows of numbers. Rows collect in a buffer that reaches the file only as whole lines (one
-/// write(2) per flush), so a killed run leaves a file that parses up to its last flushed row.
-/// Throws std::runtime_error if the file cannot be opened or written.
+/// then rows of numbers. The file is written as `<path>.partial` and renamed to `path` by
+/// close() (or the destructor), so a finished file is always complete. Rows collect in a buffer
+/// that reaches the file only as whole lines (one write(2) per flush), so a killed run leaves a
+/// .partial file that parses up to its last flushed row. Throws std::runtime_error if the file
+/// cannot be opened or written.
 class CsvWriter {
  public:
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
@@ -25,6 +27,8 @@ class CsvWriter {
   void row(const std::vector<double>& values);
   /// Writes the buffered rows to the file (also done when the buffer passes 1 MB and on close).
   void flush();
+  /// Flushes, closes and renames the file to its final name. Idempotent.
+  void close();
   std::size_t columns() const { return columns_; }
   const std::filesystem::path& path() const { return path_; }
 

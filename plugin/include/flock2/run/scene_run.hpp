@@ -1,6 +1,7 @@
 #pragma once
 // Running a scene headless from start to end, writing its outputs.
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -30,11 +31,15 @@ struct RunOptions {
   /// broadphase leaves every other step (notes/bullet-notes.md 3.4); it changes no result, since
   /// neighbour tests are exact, and cuts Bullet's step by 40 % at 5,000 birds.
   double dbvt_margin = 0.5;
+  /// When set and true, the run stops after the current step, writes the final state and
+  /// closes every file (e.g. from a SIGINT handler). RunResult::interrupted tells.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What a finished run measured.
 struct RunResult {
-  long steps = 0;
+  long steps = 0;          ///< steps flown (fewer than planned if interrupted)
+  bool interrupted = false;  ///< stopped early by RunOptions::stop
   double wall_seconds = 0;
   double step_seconds = 0;  ///< wall time inside stepSimulation() [s], flock stages included
   StageTimes stages;        ///< the flock's share of step_seconds, by stage
