@@ -86,11 +86,13 @@ struct BirdTelemetry {
 ///   btDiscreteDynamicsWorld::internalSingleStepSimulation, before motion prediction, collision
 ///   detection and the constraint solver. Forces applied there act in the same substep.
 /// - Order: wrap (if a periodic box is set), gather, neighbours (if enabled), perceive (the
-///   demand source), fly and apply.
+///   demand or social-force source), fly and apply, then the non-finite check of every bird
+///   (fault()): a bird with a non-finite state, force or torque gets no force or torque.
 /// - Reads: each bird's centre-of-mass position, linear and angular velocity and orientation;
 ///   the broadphase (read-only aabbTest queries, see BroadphaseNeighbourSearch).
 /// - Writes: each bird's accumulated force and torque (clearForces(), applyCentralForce(),
-///   applyTorque()). It never sets a velocity or an orientation. The one position write is the
+///   applyTorque()). It never sets an orientation, and a velocity only in the named comparison
+///   mode Steering::kKinematic (DESIGN.md 4.4). The one position write is the
 ///   periodic wrap: a bird outside a wrapped face is moved by exactly one box length (velocity
 ///   and orientation kept) and its broadphase AABB updated (updateSingleAabb), before any query.
 ///   It never touches the caller's bodies or the world's gravity.
