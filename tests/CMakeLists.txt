@@ -98,3 +98,8 @@ endforeach()
 add_test(NAME cli.interrupted_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_interrupt.sh
   $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupted)
 set_tests_properties(cli.interrupted_run PROPERTIES PASS_REGULAR_EXPRESSION "interrupt outputs complete")
+
+# flock2 sweep: runs every variant, and after losing some, reruns only those.
+add_test(NAME cli.sweep_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_sweep.sh
+  $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+set_tests_properties(cli.sweep_resume PROPERTIES PASS_REGULAR_EXPRESSION "sweep resume complete")

@@ -171,7 +171,7 @@ TEST(SceneLoader, ResolvedSceneReadsBackIdentically) {
 }
 
 TEST(SceneLoader, TheProjectsScenesLoad) {
-  for (const char* name : {"quick", "murmuration", "no-boundary", "collide", "energy-flock2",
+  for (const char* name : {"quick", "murmuration", "no-boundary", "collide", "energy-flock2", "sweep-base",
                            "energy-kinematic", "energy-reynolds", "waves-flock2", "waves-reynolds"}) {
     const auto path = std::filesystem::path(FLOCK2_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
     EXPECT_NO_THROW(loadScene(path)) << name;

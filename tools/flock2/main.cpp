@@ -8,6 +8,7 @@
 #include "bench.hpp"
 #include "demo.hpp"
 #include "energy_command.hpp"
+#include "sweep_command.hpp"
 #include "waves_command.hpp"
 #include "run_command.hpp"
 #include "flock2/version.hpp"
@@ -88,6 +89,24 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   waves_cmd->add_flag("--quiet", waves.quiet, "No progress lines");
 
+  flock2::cli::SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a scene over a range of one key, each variant its own process (resumable); "
+               "collect sweep.csv and a figure per metric");
+  sweep_cmd->add_option("scene", sweep.scene, "Scene file (TOML)")->required();
+  sweep_cmd->add_option("--vary", sweep.vary, "key=start:stop:step, e.g. social.fov=90:360:30")
+      ->required();
+  sweep_cmd->add_option("--repeat", sweep.repeat, "Seeds per value")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Runs at once")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep.out, "Sweep folder (default out/<scene name>-sweep)");
+  sweep_cmd->add_option("--set", sweep.sets, "Override a key in every variant")->take_all();
+  sweep_cmd->add_flag("--jobs-only", sweep.jobs_only,
+                      "Only write jobs.txt (GNU parallel) and slurm.sh (Slurm array)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -106,6 +125,7 @@ int main(int argc, char** argv) {
   if (*bench_cmd) return flock2::cli::runBench(bench);
   if (*energy_cmd) return flock2::cli::runEnergy(energy);
   if (*waves_cmd) return flock2::cli::runWaves(waves);
+  if (*sweep_cmd) return flock2::cli::runSweep(sweep);
   std::printf("%s", app.help().c_str());
   return 0;
 }

@@ -26,6 +26,16 @@ const std::vector<std::string>& seriesColumns() {
   return columns;
 }
 
+const std::vector<std::string>& summaryColumns() {
+  static const std::vector<std::string> columns = {
+      "seed",         "birds",           "steps",
+      "spectral_events", "event_energy", "low_band_energy",   "high_band_energy",
+      "mean_speed_mps", "polarization",  "largest_cluster_fraction", "subflocks",
+      "mean_nn_distance_m", "extent_ratio_21", "extent_ratio_31", "boundary_fraction",
+      "P_mech_W",     "P_turn_W",        "induced_turn_W",    "wall_s"};
+  return columns;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -229,6 +239,17 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     if (frames) result.low_band_energy /= double(frames), result.high_band_energy /= double(frames);
   }
   result.steps = result.interrupted ? flown : steps;
+  if (!result.interrupted) {  // a finished run only
+    const FlockMetrics& m = result.last;
+    CsvWriter summary(options.out_dir / "summary.csv", summaryColumns());
+    summary.row({double(scene.simulation.seed), double(scene.birdCount()), double(result.steps),
+                 double(result.spectral_events),
+                 result.event_energy, result.low_band_energy, result.high_band_energy,
+                 m.mean_speed, m.polarization, m.largest_cluster_fraction, double(m.subflocks),
+                 m.mean_nn_distance, m.ratio21(), m.ratio31(), m.boundary_fraction,
+                 result.energy.mech, result.energy.turn, result.energy.induced_turn,
+                 seconds(start)});
+  }
   result.stages = flock.stageTimes();
   result.wall_seconds = seconds(start);
   if (options.progress && !result.interrupted) {

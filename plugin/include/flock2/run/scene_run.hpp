@@ -61,6 +61,9 @@ class NonFiniteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The columns of summary.csv (one row per run, written last), in order.
+const std::vector<std::string>& summaryColumns();
+
 /// The columns of series.csv, in order.
 const std::vector<std::string>& seriesColumns();
 
@@ -73,7 +76,9 @@ const std::vector<std::string>& seriesColumns();
 /// - energy.csv, energy_birds.csv: the flock means and each bird's means of the power terms
 ///   over (settle_time, duration] (if output.energy);
 /// - spectrum.csv (time, SE, low and high band per frame), spectrogram.csv (time, frequency,
-///   power) and events.csv (spectral events from settle_time on) (if output.spectrum).
+///   power) and events.csv (spectral events from settle_time on) (if output.spectrum);
+/// - summary.csv: one row of summaryColumns(), written last and only by a run that finished, so
+///   its presence marks a finished run (flock2 sweep resumes on it).
 /// Throws std::runtime_error if an output cannot be written, and NonFiniteError (after flushing
 /// the streamed outputs, so they end at the last good row) when a bird's state, force or torque
 /// turns non-finite.
