@@ -103,3 +103,8 @@ set_tests_properties(cli.interrupted_run PROPERTIES PASS_REGULAR_EXPRESSION "int
 add_test(NAME cli.sweep_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_sweep.sh
   $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep)
 set_tests_properties(cli.sweep_resume PROPERTIES PASS_REGULAR_EXPRESSION "sweep resume complete")
+
+# flock2 bench runs every model and layout (timings are not checked: they belong to benchmarks).
+add_test(NAME cli.bench_smoke COMMAND flock2-cli bench --birds 200 --settle-steps 5 --steps 5
+  --models flock2 reynolds --layouts sparse dense)
+set_tests_properties(cli.bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "reynolds +dense +200")

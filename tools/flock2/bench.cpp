@@ -3,7 +3,11 @@
 #include <btBulletDynamicsCommon.h>
 #include <omp.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -17,21 +21,39 @@
 namespace flock2::cli {
 namespace {
 
-// The benchmark scene: the murmuration scene's spawn (100 x 50 x 100 m box, random headings,
-// paper parameters) with `birds` birds.
-Scene benchScene(int birds) {
+// Spawn densities [birds/m^3] of the two layouts: sparse sees about 19 birds within R = 10 m
+// in its field of view, dense about 150 (the settled murmuration's "100+", issue 8).
+double layoutDensity(const std::string& layout) { return layout == "dense" ? 0.04 : 0.005; }
+
+// The benchmark scene: paper parameters, `birds` birds uniform in a box of the layout's density
+// (at most 130 m tall), level with random headings.
+Scene benchScene(int birds, const std::string& layout, const std::string& model) {
+  const double volume = birds / layoutDensity(layout);
+  const double height = std::min(130.0, std::cbrt(volume));
+  const double side = std::sqrt(volume / height);
   const std::string text = R"(
 [simulation]
 duration = 1000.0
 settle_time = 0.0
 seed = 1
+model = ")" + model + R"("
+[world]
+min = [-150.0, 0.0, -150.0]
+max = [150.0, 150.0, 150.0]
 [[flock]]
 shape = "box"
-center = [0.0, 50.0, 0.0]
-size = [100.0, 50.0, 100.0]
+center = [0.0, 75.0, 0.0]
 heading_spread = 360.0
-count = )" + std::to_string(birds) + "\n";
+size = [)" + std::to_string(side) + ", " + std::to_string(height) + ", " + std::to_string(side) +
+                           "]\ncount = " + std::to_string(birds) + "\n";
   return parseScene(text, "bench");
+}
+
+// Peak resident memory of the process so far [MB].
+double peakMegabytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
 }
 
 std::string cpuModel() {
@@ -50,13 +72,14 @@ double elapsed(std::chrono::steady_clock::time_point since) {
 
 int runBench(const BenchOptions& o) {
   const int threads = o.threads > 0 ? o.threads : omp_get_num_procs();
-  if (o.dbvt_margin >= 0) gDbvtMargin = btScalar(o.dbvt_margin);
+  gDbvtMargin = btScalar(o.dbvt_margin);
   const std::string cpu = cpuModel();
   std::printf("flock2 bench %s: %d settle + %d timed steps at dt 5 ms, %d threads, dbvt margin "
               "%.2f m, %s\n",
               kVersion, o.settle_steps, o.steps, threads, double(gDbvtMargin), cpu.c_str());
-  std::printf("%7s %9s %9s %11s %11s %9s %10s %14s\n", "birds", "ms/step", "bullet", "neighbours",
-              "perception", "flight", "other", "bird-steps/s");
+  std::printf("%8s %7s %7s %9s %9s %11s %11s %9s %8s %13s %9s\n", "model", "layout", "birds",
+              "ms/step", "bullet", "neighbours", "perception", "flight", "other", "bird-steps/s",
+              "peak MB");
   std::ofstream csv;
   if (!o.csv.empty()) {
     const bool fresh = !std::filesystem::exists(o.csv);
@@ -66,15 +89,18 @@ int runBench(const BenchOptions& o) {
       return 1;
     }
     if (fresh) {
-      csv << "date,version,cpu,threads,dbvt_margin_m,birds,settle_steps,steps,ms_per_step,bullet_ms,"
-             "neighbours_ms,perception_ms,flight_ms,other_ms,bird_steps_per_s\n";
+      csv << "date,version,cpu,threads,dbvt_margin_m,model,layout,birds,settle_steps,steps,"
+             "ms_per_step,bullet_ms,neighbours_ms,perception_ms,flight_ms,other_ms,"
+             "bird_steps_per_s,peak_rss_mb\n";
     }
   }
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  for (const std::string& model : o.models)
+  for (const std::string& layout : o.layouts)
   for (int n : o.birds) {
-    const Scene scene = benchScene(n);
+    const Scene scene = benchScene(n, layout, model);
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher(&config);
     btDbvtBroadphase broadphase;
@@ -96,14 +122,16 @@ int runBench(const BenchOptions& o) {
     const double step = per * total;
     const double bullet = step - neighbours - perception - flight - other;
     const double rate = double(n) * o.steps / total;
-    std::printf("%7d %9.2f %9.2f %11.2f %11.2f %9.2f %10.2f %14.3g\n", n, step, bullet, neighbours,
-                perception, flight, other, rate);
+    const double peak = peakMegabytes();
+    std::printf("%8s %7s %7d %9.2f %9.2f %11.2f %11.2f %9.2f %8.2f %13.3g %9.0f\n", model.c_str(),
+                layout.c_str(), n, step, bullet, neighbours, perception, flight, other, rate, peak);
+    std::fflush(stdout);
     if (csv) {
       csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin << ','
-          << n << ','
+          << model << ',' << layout << ',' << n << ','
           << o.settle_steps << ',' << o.steps << ',' << step << ',' << bullet << ','
           << neighbours << ',' << perception << ',' << flight << ',' << other << ',' << rate
-          << '\n';
+          << ',' << peak << '\n';
     }
   }
   return 0;

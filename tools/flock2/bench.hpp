@@ -13,7 +13,9 @@ struct BenchOptions {
   int steps = 200;          ///< timed steps
   int threads = 0;          ///< 0 = all cores
   std::string csv;          ///< append results here (empty = do not write)
-  double dbvt_margin = -1;  ///< Bullet's gDbvtMargin [m] for the run (< 0: Bullet's 0.05)
+  double dbvt_margin = 0.5;  ///< Bullet's gDbvtMargin [m] (flock2 run's default; 0.05 is Bullet's)
+  std::vector<std::string> layouts = {"sparse", "dense"};  ///< spawn densities (see bench.cpp)
+  std::vector<std::string> models = {"flock2"};            ///< "flock2" and/or "reynolds"
 };
 
 /// Runs the benchmark and prints a table. Returns the exit code.

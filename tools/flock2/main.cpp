@@ -64,8 +64,16 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bench_cmd->add_option("--csv", bench.csv, "Append the results to this CSV file");
   bench_cmd->add_option("--dbvt-margin", bench.dbvt_margin,
-                        "Bullet's gDbvtMargin [m] (default: Bullet's 0.05)")
-      ->check(CLI::NonNegativeNumber);
+                        "Bullet's gDbvtMargin [m] (Bullet's own is 0.05)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  bench_cmd->add_option("--layouts", bench.layouts, "sparse (~19 birds in view within 10 m) "
+                                                    "and/or dense (~150)")
+      ->check(CLI::IsMember({"sparse", "dense"}))
+      ->capture_default_str();
+  bench_cmd->add_option("--models", bench.models, "flock2 and/or reynolds")
+      ->check(CLI::IsMember({"flock2", "reynolds"}))
+      ->capture_default_str();
 
   flock2::cli::EnergyOptions energy;
   CLI::App* energy_cmd = app.add_subcommand(
