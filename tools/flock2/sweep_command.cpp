@@ -189,7 +189,8 @@ int runSweep(const SweepOptions& o) {
   csv.close();
   // One PNG per metric against the swept value.
   std::ostringstream gp;
-  gp << "set datafile separator ','\nset terminal pngcairo size 800,500 font ',11'\nset grid\n"
+  gp << "set datafile separator ','\nset terminal pngcairo size 800,500 font ',11' noenhanced\n"
+     << "set grid\n"
      << "set xlabel '" << key << "'\nset key off\n";
   for (const char* metric : kPlotted) {
     int column = 2;
