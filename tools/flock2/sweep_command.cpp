@@ -61,7 +61,10 @@ int runSweep(const SweepOptions& o) {
   const std::string key = o.vary.substr(0, eq);
   std::vector<double> values;
   for (long i = 0;; ++i) {
-    const double v = start + double(i) * step;
+    // Rounded to 12 significant digits: 0.05 + 2 * 0.05 is 0.15, not 0.15000000000000002.
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", start + double(i) * step);
+    const double v = std::strtod(text, nullptr);
     if (v > stop + 1e-9 * std::max(1.0, std::abs(stop))) break;
     values.push_back(v);
   }
