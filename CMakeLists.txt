@@ -11,6 +11,13 @@ endif()
 
 option(FLOCK2_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLOCK2_BUILD_TOOLS "Build the flock2 command-line tools" ON)
+option(FLOCK2_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FLOCK2_SANITIZE)
+  # Any report aborts the process, so a test with a finding fails (leak checking is on too).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

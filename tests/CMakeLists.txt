@@ -31,7 +31,9 @@ add_test(NAME cli.demo COMMAND flock2-cli demo --duration 3)
 set_tests_properties(cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "bank")
 
 # The installed CMake package works for another project: install to a scratch prefix, then
-# configure, build and run tests/package/consumer against it.
+# configure, build and run tests/package/consumer against it. (Not in the sanitizer build: the
+# consumer would need the sanitizer runtime too.)
+if(NOT FLOCK2_SANITIZE)
 add_test(NAME package.find_package
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -39,6 +41,7 @@ add_test(NAME package.find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.find_package PROPERTIES PASS_REGULAR_EXPRESSION "consumer: 1 bird")
+endif()
 
 # The example program flies scenes/quick.toml in a world of its own.
 add_test(NAME example.own_world COMMAND own_world ${PROJECT_SOURCE_DIR}/scenes/quick.toml 1.0)
