@@ -21,7 +21,6 @@ struct Column {
   double paper[6];    // P_lift, P_drag, P_accel, P_turn, P_mech, speed
 };
 
-constexpr double kNone = -1;
 const Column kColumns[] = {
     {"energy-flock2", "Flock2, torque-driven (this project)", {7.80, 2.62, 0.0035, 0.00008, 10.42, 10.02}},
     {"energy-kinematic", "Flock2, kinematic comparison mode", {7.80, 2.62, 0.0035, 0.00008, 10.42, 10.02}},
@@ -54,7 +53,7 @@ std::string num(double v) {
   return b;
 }
 
-void writePlots(const fs::path& out, bool quiet) {
+void writePlots(const fs::path& out) {
   const fs::path script = out / "figures.gp";
   std::ostringstream gp;
   const std::string d = out.string();
@@ -77,7 +76,6 @@ void writePlots(const fs::path& out, bool quiet) {
        << "     '' every ::1 using 7:13 with points pt 1 ps 0.4 lc rgb '#1f77b4' title 'induced power of turning'\n";
   }
   gp << "unset multiplot\n";
-  (void)quiet;
   runGnuplot(script, gp.str());
 }
 
@@ -118,7 +116,7 @@ int runEnergy(const EnergyOptions& o) {
         "is kinematic).\n";
   csv.close();
   md.close();
-  writePlots(out, o.quiet);
+  writePlots(out);
   std::printf("%s", [&] {
     std::ifstream in(out / "table.md");
     return std::string(std::istreambuf_iterator<char>(in), {});

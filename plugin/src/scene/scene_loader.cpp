@@ -340,7 +340,7 @@ void readSpawn(TableReader& r, FlockSpawn& f) {
 
 // Checks that need several keys at once.
 void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableReader& world,
-                       TableReader& flight, TableReader& social, TableReader& output,
+                       TableReader& flight, TableReader& output,
                        std::vector<TableReader>& flocks) {
   const WorldSettings& w = s.world;
   for (int a = 0; a < 3; ++a) {
@@ -389,7 +389,6 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
       ctx.error(flight.whereOf("mass"), std::string("[flight] ") + e.what());
     }
   }
-  (void)social;
   if (s.flocks.empty()) {
     ctx.error(ctx.file, "a scene needs at least one [[flock]] table (count, shape, center, ...)");
   }
@@ -503,7 +502,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   }
   for (TableReader* r : {&sim, &world, &flight, &social, &reynolds, &output}) r->finish();
   for (TableReader& r : flocks) r.finish();
-  if (ctx.errors.empty()) checkCombinations(s, ctx, sim, world, flight, social, output, flocks);
+  if (ctx.errors.empty()) checkCombinations(s, ctx, sim, world, flight, output, flocks);
   if (!ctx.errors.empty()) throw SceneError(ctx.errors);
   return s;
 }
