@@ -21,6 +21,13 @@ add_library(flock2
   src/bullet/tick_hook.cpp
   src/bullet/flock.cpp
   src/bullet/turn_demand_source.cpp
+  src/bullet/demand_chain.cpp
+  src/world/triangle_mesh.cpp
+  src/world/obstacle_field.cpp
+  src/world/obstacle_avoidance.cpp
+  src/world/predator_escape.cpp
+  src/world/hunter.cpp
+  src/world/contact_counter.cpp
 )
 add_library(flock2::flock2 ALIAS flock2)
 target_include_directories(flock2 PUBLIC
@@ -28,7 +35,7 @@ target_include_directories(flock2 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3)
+  PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 assimp::assimp)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

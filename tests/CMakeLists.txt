@@ -16,6 +16,9 @@ add_executable(flock2_tests
   bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp
   bullet/tick_hook_test.cpp
+  world/triangle_mesh_test.cpp
+  world/obstacle_field_test.cpp
+  world/hunter_test.cpp
 )
 target_link_libraries(flock2_tests PRIVATE flock2::flock2 GTest::gtest_main)
 target_include_directories(flock2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

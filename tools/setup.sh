@@ -12,7 +12,11 @@ packages=(
   libtomlplusplus-dev # toml++, scene files
   gnuplot-nox         # PNG figures (flock2 energy, spectra)
   libfftw3-dev        # FFTW3, the STFT of the frequency analysis
+  libassimp-dev       # assimp, mesh files (OBJ, glTF, STL, PLY, FBX) for obstacles
 )
+# Optional extras a tool asks for (tools/fuzz.sh: clang and its OpenMP runtime).
+read -r -a extra <<<"${FLOCK2_EXTRA_PACKAGES:-}"
+packages+=("${extra[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -99,9 +99,9 @@ TEST_F(SceneRunTest, TheResolvedSceneReproducesTheRun) {
 }
 
 TEST(SceneRun, ResultsDoNotDependOnTheBroadphaseMargin) {
-  const Scene scene = parseScene(kScene, "inline.toml", std::vector<std::string>{
-                                                            "simulation.duration=2.0",
-                                                            "flock.0.count=200"});
+  const Scene scene =
+      parseScene(kScene, "inline.toml",
+                 std::vector<std::string>{"simulation.duration=2.0", "flock.0.count=200"});
   const fs::path a = scratch("margin-a"), b = scratch("margin-b");
   RunOptions options{a, 2, {}};
   options.dbvt_margin = 0.05;  // Bullet's default
@@ -127,9 +127,10 @@ TEST_F(SceneRunTest, FiveHundredBirdsStayFiniteAboveGroundAndApart) {
     EXPECT_GE(row[col("min_height_m")], 0.0);
     worst_close = std::max(worst_close, row[col("close_fraction")]);
   }
-  std::printf("[measured] 500 birds, 6 s: worst close (< 0.2 m) fraction %.4f, final speed %.2f "
-              "m/s, polarization %.3f\n",
-              worst_close, series.back()[col("mean_speed_mps")], series.back()[col("polarization")]);
+  std::printf(
+      "[measured] 500 birds, 6 s: worst close (< 0.2 m) fraction %.4f, final speed %.2f "
+      "m/s, polarization %.3f\n",
+      worst_close, series.back()[col("mean_speed_mps")], series.back()[col("polarization")]);
   EXPECT_LT(worst_close, 0.01);
   std::vector<std::string> fh;
   const auto final_state = readCsv(one_ / "final_state.csv", fh);
@@ -137,6 +138,58 @@ TEST_F(SceneRunTest, FiveHundredBirdsStayFiniteAboveGroundAndApart) {
   for (const auto& row : final_state) {
     for (double v : row) ASSERT_TRUE(std::isfinite(v));
     EXPECT_GE(row[2], 0.0);  // y_m: nobody under the ground
+  }
+}
+
+// Obstacles and predators: the same outputs on one and two threads, and the world columns.
+TEST(SceneRun, ObstaclesAndPredatorsAreBitIdenticalOnOneAndTwoThreads) {
+  const std::string text = std::string(kScene) + R"(
+[[obstacle]]
+shape = "box"
+size = [6.0, 80.0, 6.0]
+position = [20.0, 40.0, 0.0]
+
+[[obstacle]]
+shape = "mesh"
+mesh = ")" + (fs::path(FLOCK2_SOURCE_DIR) / "meshes/tower.obj").string() +
+                           R"("
+scale = [1.5, 2.5, 1.5]
+position = [-30.0, 0.0, 10.0]
+
+[[predator]]
+position = [0.0, 90.0, -40.0]
+
+[hunt]
+cruise_time = 0.5
+)";
+  const Scene scene =
+      parseScene(text, "inline.toml",
+                 std::vector<std::string>{"simulation.duration=3.0", "simulation.settle_time=0.5",
+                                          "flock.0.count=300"});
+  const fs::path a = scratch("world-1"), b = scratch("world-2");
+  runScene(scene, {a, 1, {}});
+  runScene(scene, {b, 2, {}});
+  for (const char* file : {"series.csv", "final_state.csv", "predators.csv", "catches.csv"}) {
+    const std::string x = slurp(a / file);
+    EXPECT_FALSE(x.empty()) << file;
+    EXPECT_EQ(x, slurp(b / file)) << file;
+  }
+  std::vector<std::string> header;
+  const auto rows = readCsv(a / "series.csv", header);
+  std::vector<std::string> expected = seriesColumns();
+  const auto world = worldSeriesColumns(scene);
+  expected.insert(expected.end(), world.begin(), world.end());
+  EXPECT_EQ(header, expected);
+  ASSERT_FALSE(rows.empty());
+  const auto col = [&](const char* name) {
+    return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (const auto& r : rows) {  // every world column is a finite, plausible number
+    EXPECT_GE(r[col("closest_obstacle_m")], 0.0);
+    EXPECT_LE(r[col("closest_obstacle_m")], scene.avoidance.look_ahead);
+    EXPECT_GE(r[col("reacting_fraction")], 0.0);
+    EXPECT_LE(r[col("reacting_fraction")], 1.0);
+    EXPECT_TRUE(std::isfinite(r[col("predator_distance_m")]));
   }
 }
 

@@ -51,7 +51,8 @@ TEST(SceneLoader, MissingFileAndFolder) {
     loadScene("/no/such/scene.toml");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), "/no/such/scene.toml: cannot open the scene file (no such file)");
+    EXPECT_EQ(std::string(e.what()),
+              "/no/such/scene.toml: cannot open the scene file (no such file)");
   }
   try {
     loadScene(std::filesystem::temp_directory_path());
@@ -78,11 +79,13 @@ TEST(SceneLoader, UnknownKeySuggestsTheNearestAndPaperSymbols) {
 
 TEST(SceneLoader, WrongTypeNamesWhatWasExpected) {
   const std::string m = failure(std::string(kMinimal) + "[social]\nfov = \"wide\"\n");
-  EXPECT_EQ(m, "test.toml:9:7: [social] fov: expected a number in [0.0, 360.0] degrees, got a "
-               "string 'wide'");
+  EXPECT_EQ(m,
+            "test.toml:9:7: [social] fov: expected a number in [0.0, 360.0] degrees, got a "
+            "string 'wide'");
   const std::string v = failure(std::string(kMinimal) + "[world]\nwind = [1, 2]\n");
   EXPECT_NE(v.find("[world] wind: expected an array of 3 numbers m/s, got an array"),
-            std::string::npos) << v;
+            std::string::npos)
+      << v;
 }
 
 TEST(SceneLoader, OutOfRangeShowsTheRange) {
@@ -99,10 +102,11 @@ TEST(SceneLoader, ImpossibleCombinations) {
   EXPECT_NE(failure(std::string(kMinimal) + "[world]\nmin = [0, 0, 0]\nmax = [15, 100, 100]\n")
                 .find("a wrapped world must be at least 2 R + 1 m wide"),
             std::string::npos);
-  EXPECT_NE(failure("[simulation]\nduration = 2\nsettle_time = 1\n[[flock]]\ncenter = [0, 5, 0]\n")
-                .find("test.toml:5:10: [flock 0] center: the spawn region (y -25.0 to 35.0 m) must lie "
-                      "between the ground (0.0 m) and the ceiling (150.0 m)"),
-            std::string::npos);
+  EXPECT_NE(
+      failure("[simulation]\nduration = 2\nsettle_time = 1\n[[flock]]\ncenter = [0, 5, 0]\n")
+          .find("test.toml:5:10: [flock 0] center: the spawn region (y -25.0 to 35.0 m) must lie "
+                "between the ground (0.0 m) and the ceiling (150.0 m)"),
+      std::string::npos);
   EXPECT_NE(failure("[simulation]\nduration = 2\nsettle_time = 1\n")
                 .find("a scene needs at least one [[flock]]"),
             std::string::npos);
@@ -118,9 +122,10 @@ TEST(SceneLoader, ModelsAndSteering) {
   EXPECT_EQ(parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.model=reynolds"})
                 .simulation.model,
             "reynolds");
-  EXPECT_EQ(parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.steering=kinematic"})
-                .simulation.steering,
-            "kinematic");
+  EXPECT_EQ(
+      parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.steering=kinematic"})
+          .simulation.steering,
+      "kinematic");
   EXPECT_NE(failure(kMinimal, {"simulation.model=reynolds", "simulation.steering=kinematic"})
                 .find("applies to model = \"flock2\" only"),
             std::string::npos);
@@ -151,17 +156,18 @@ TEST(SceneLoader, OverridesApplyAndAreCheckedLikeTheFile) {
   EXPECT_EQ(s.world.wind.x(), 1.0);
   EXPECT_EQ(failure(kMinimal, {"social.boundry=0"}),
             "--set social.boundry: [social] boundry: unknown key; did you mean \"boundary\"?");
-  EXPECT_EQ(failure(kMinimal, {"social.fov=abc"}),
-            "--set social.fov: [social] fov: expected a number in [0.0, 360.0] degrees, got a string "
-            "'abc'");
+  EXPECT_EQ(
+      failure(kMinimal, {"social.fov=abc"}),
+      "--set social.fov: [social] fov: expected a number in [0.0, 360.0] degrees, got a string "
+      "'abc'");
   EXPECT_NE(failure(kMinimal, {"flock.3.count=1"}).find("is not an index of the 1 entries"),
             std::string::npos);
   EXPECT_NE(failure(kMinimal, {"nonsense"}).find("expected key.path=value"), std::string::npos);
 }
 
 TEST(SceneLoader, ResolvedSceneReadsBackIdentically) {
-  Scene s = parseScene(kMinimal, "test.toml", std::vector<std::string>{"social.fov=291.3",
-                                                                       "flight.thrust=0.1"});
+  Scene s = parseScene(kMinimal, "test.toml",
+                       std::vector<std::string>{"social.fov=291.3", "flight.thrust=0.1"});
   const std::string text = resolvedSceneToml(s);
   const Scene back = parseScene(text, "resolved.toml");
   const std::string again = resolvedSceneToml(back);
@@ -171,11 +177,100 @@ TEST(SceneLoader, ResolvedSceneReadsBackIdentically) {
 }
 
 TEST(SceneLoader, TheProjectsScenesLoad) {
-  for (const char* name : {"quick", "murmuration", "no-boundary", "collide", "energy-flock2", "sweep-base",
-                           "energy-kinematic", "energy-reynolds", "waves-flock2", "waves-reynolds"}) {
-    const auto path = std::filesystem::path(FLOCK2_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
+  for (const char* name : {"quick", "murmuration", "no-boundary", "collide", "energy-flock2",
+                           "sweep-base", "energy-kinematic", "energy-reynolds", "waves-flock2",
+                           "waves-reynolds", "obstacles", "predator", "user-mesh"}) {
+    const auto path =
+        std::filesystem::path(FLOCK2_SOURCE_DIR) / "scenes" / (std::string(name) + ".toml");
     EXPECT_NO_THROW(loadScene(path)) << name;
   }
+}
+
+TEST(SceneLoader, ObstaclesAndPredatorsReadBackIdentically) {
+  const std::string text = std::string(kMinimal) + R"(
+[[obstacle]]
+shape = "cylinder"
+radius = 2.5
+height = 40.0
+position = [10.0, 20.0, 0.0]
+rotation = [0.0, 30.0, 0.0]
+
+[[obstacle]]
+shape = "mesh"
+mesh = ")" + (std::filesystem::path(FLOCK2_SOURCE_DIR) / "meshes/tower.obj").string() +
+                           R"("
+scale = [2.0, 1.0, 2.0]
+
+[[predator]]
+position = [0.0, 100.0, 0.0]
+heading = 45.0
+
+[hunt]
+target = "isolated"
+
+[escape]
+fov = 290.0
+)";
+  const Scene s = parseScene(text, "test.toml");
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_EQ(s.obstacles[0].shape, "cylinder");
+  EXPECT_EQ(s.obstacles[1].scale, Vec3(2.0, 1.0, 2.0));
+  ASSERT_EQ(s.predators.size(), 1u);
+  EXPECT_EQ(s.hunt.target, TargetRule::kIsolated);
+  EXPECT_NEAR(s.escapeParams().field_of_view, 290.0 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(s.predator_flight.mass, 0.8);
+  const std::string resolved = resolvedSceneToml(s);
+  EXPECT_EQ(resolvedSceneToml(parseScene(resolved, "test.toml")), resolved);
+}
+
+TEST(SceneLoader, BadObstaclesAndPredatorsNameTheProblem) {
+  const std::string base = std::string(kMinimal) + "\n[[obstacle]]\n";
+  EXPECT_EQ(failure(base + "shape = \"mesh\"\n"),
+            "test.toml:10:9: [obstacle 0] mesh: shape = \"mesh\" needs a mesh file "
+            "(mesh = \"path/to/file.obj\")");
+  EXPECT_EQ(failure(base + "shape = \"sphere\"\nsize = [1.0, 2.0, 3.0]\n"),
+            "test.toml:11:8: [obstacle 0] size: does not apply to shape = \"sphere\"");
+  EXPECT_EQ(failure(base + "shape = \"capsule\"\nradius = 3.0\nheight = 4.0\n"),
+            "test.toml:12:10: [obstacle 0] height: a capsule's height (caps included) must be at "
+            "least 2 radius (6.0 m)");
+  EXPECT_EQ(
+      failure(base + "shape = \"cone\"\n"),
+      "test.toml:10:9: [obstacle 0] shape: expected one of \"box\", \"sphere\", \"cylinder\", "
+      "\"capsule\", \"mesh\", got \"cone\"");
+  EXPECT_EQ(failure(std::string(kMinimal) + "\n[[predator]]\nposition = [0.0, -5.0, 0.0]\n"),
+            "test.toml:10:12: [predator 0] position: must lie inside the world, above the ground");
+  EXPECT_EQ(failure(std::string(kMinimal) + "\n[hunt]\ncatch_radius = 9.0\n[[predator]]\n"),
+            "test.toml:10:16: [hunt] catch_radius: must be smaller than strike_distance (5.0 m)");
+  EXPECT_EQ(
+      failure(std::string(kMinimal) + "\n[[obstacle]]\n", {"simulation.model=reynolds"}),
+      "--set simulation.model: [simulation] model: obstacles and predators steer by turn "
+      "demands, which the Reynolds baseline does not use; use model = \"flock2\" or remove them");
+}
+
+TEST(SceneLoader, AMissingOrBadMeshFileIsAnErrorAtItsKeyNamingTheFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "flock2-scene-mesh";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.toml";
+  std::ofstream(dir / "empty.obj").flush();
+  auto load = [&](const std::string& mesh, std::vector<std::string> sets = {}) {
+    std::ofstream(scene) << kMinimal << "\n[[obstacle]]\nshape = \"mesh\"\nmesh = \"" << mesh
+                         << "\"\n";
+    try {
+      loadScene(scene, sets);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  // Relative paths are taken from the scene file's folder.
+  EXPECT_EQ(load("nothing.obj"), scene.string() + ":11:8: [obstacle 0] mesh: " +
+                                     (dir / "nothing.obj").string() + ": no such file");
+  EXPECT_EQ(load("empty.obj"), scene.string() + ":11:8: [obstacle 0] mesh: " +
+                                   (dir / "empty.obj").string() + ": the file is empty");
+  // --set paths are taken from the working folder.
+  const std::string set = load("empty.obj", {"obstacle.0.mesh=/no/such/mesh.stl"});
+  EXPECT_EQ(set, "--set obstacle.0.mesh: [obstacle 0] mesh: /no/such/mesh.stl: no such file");
 }
 
 }  // namespace

@@ -3,20 +3,23 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "flock2/run/scene_run.hpp"
-#include "plots.hpp"
 #include "flock2/scene/scene_loader.hpp"
+#include "plots.hpp"
 
 namespace flock2::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
+extern "C" void onSignal(int) {
+  g_stop.store(true);
+}
 
 }  // namespace
 
@@ -41,9 +44,11 @@ int runCommand(const RunCommandOptions& o) {
     const auto probe = run.out_dir / ".flock2-write-test";
     std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
     if (!f) {
-      std::fprintf(stderr, "error: %s: cannot write the output folder%s%s; pass --out with a "
-                           "writable folder\n",
-                   run.out_dir.string().c_str(), ec ? " (" : "", ec ? (ec.message() + ")").c_str() : "");
+      std::fprintf(stderr,
+                   "error: %s: cannot write the output folder%s%s; pass --out with a "
+                   "writable folder\n",
+                   run.out_dir.string().c_str(), ec ? " (" : "",
+                   ec ? (ec.message() + ")").c_str() : "");
       return 2;
     }
     std::fclose(f);
@@ -54,9 +59,9 @@ int runCommand(const RunCommandOptions& o) {
     run.progress = [tty](const RunProgress& p) {
       const double frac = p.duration > 0 ? p.time / p.duration : 1.0;
       const double eta = frac > 0 ? p.wall_seconds * (1 - frac) / frac : 0.0;
-      std::fprintf(stderr, "%srun: t = %.1f / %.1f s (%3.0f%%), %.0f s elapsed, about %.0f s left%s",
-                   tty ? "\r" : "", p.time, p.duration, 100 * frac, p.wall_seconds, eta,
-                   tty ? "   " : "\n");
+      std::fprintf(
+          stderr, "%srun: t = %.1f / %.1f s (%3.0f%%), %.0f s elapsed, about %.0f s left%s",
+          tty ? "\r" : "", p.time, p.duration, 100 * frac, p.wall_seconds, eta, tty ? "   " : "\n");
       if (tty && frac >= 1.0) std::fputc('\n', stderr);
     };
   }
@@ -71,8 +76,9 @@ int runCommand(const RunCommandOptions& o) {
   try {
     const RunResult r = runScene(scene, run);
     if (r.interrupted) {
-      std::fprintf(stderr, "\ninterrupted at t = %.3f s after %ld steps; the outputs up to there "
-                           "are complete in %s\n",
+      std::fprintf(stderr,
+                   "\ninterrupted at t = %.3f s after %ld steps; the outputs up to there "
+                   "are complete in %s\n",
                    r.steps * scene.simulation.dt, r.steps, run.out_dir.string().c_str());
       return 130;
     }
@@ -82,37 +88,63 @@ int runCommand(const RunCommandOptions& o) {
                 double(scene.birdCount()) * r.steps / r.step_seconds);
     const StageTimes& s = r.stages;
     const double per = 1e3 / double(r.steps);
-    std::printf("per step: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
-                "gather+wrap %.2f ms\n",
-                per * (r.step_seconds - s.total()), per * s.neighbours, per * s.perceive,
-                per * s.fly, per * (s.gather + s.wrap));
-    std::printf("at t = %.1f s: speed %.2f m/s, polarization %.3f, largest cluster %.3f, "
-                "%d sub-flocks, nn distance %.2f m, extents %.1f x %.1f x %.1f m, "
-                "boundary birds %.3f\n",
-                scene.simulation.duration, m.mean_speed, m.polarization,
-                m.largest_cluster_fraction, m.subflocks, m.mean_nn_distance, m.extent[0],
-                m.extent[1], m.extent[2], m.boundary_fraction);
+    std::printf(
+        "per step: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
+        "gather+wrap %.2f ms\n",
+        per * (r.step_seconds - s.total()), per * s.neighbours, per * s.perceive, per * s.fly,
+        per * (s.gather + s.wrap));
+    std::printf(
+        "at t = %.1f s: speed %.2f m/s, polarization %.3f, largest cluster %.3f, "
+        "%d sub-flocks, nn distance %.2f m, extents %.1f x %.1f x %.1f m, "
+        "boundary birds %.3f\n",
+        scene.simulation.duration, m.mean_speed, m.polarization, m.largest_cluster_fraction,
+        m.subflocks, m.mean_nn_distance, m.extent[0], m.extent[1], m.extent[2],
+        m.boundary_fraction);
     if (scene.output.energy) {
       const PowerTerms& e = r.energy;
-      std::printf("energy over (%.1f, %.1f] s: P_lift %.3f W, P_drag %.3f W, P_accel %.5f W, "
-                  "P_turn %.5f W, P_mech %.3f W, speed %.3f m/s, induced power of turning %.4f W\n",
-                  scene.simulation.settle_time, scene.simulation.duration, e.lift, e.drag, e.accel,
-                  e.turn, e.mech, e.speed, e.induced_turn);
+      std::printf(
+          "energy over (%.1f, %.1f] s: P_lift %.3f W, P_drag %.3f W, P_accel %.5f W, "
+          "P_turn %.5f W, P_mech %.3f W, speed %.3f m/s, induced power of turning %.4f W\n",
+          scene.simulation.settle_time, scene.simulation.duration, e.lift, e.drag, e.accel, e.turn,
+          e.mech, e.speed, e.induced_turn);
     }
     if (scene.output.spectrum) {
-      std::printf("spectrum from %.1f s: %d spectral events (> %.0f %% above trend), mean event SE "
-                  "%.4g, low band %.4g, high band %.4g (rad/s^2)^2; analysis %.1f %% of run time\n",
-                  scene.simulation.settle_time, r.spectral_events, 100 * scene.output.event_threshold,
-                  r.event_energy, r.low_band_energy, r.high_band_energy,
-                  100 * r.analysis_seconds / r.wall_seconds);
+      std::printf(
+          "spectrum from %.1f s: %d spectral events (> %.0f %% above trend), mean event SE "
+          "%.4g, low band %.4g, high band %.4g (rad/s^2)^2; analysis %.1f %% of run time\n",
+          scene.simulation.settle_time, r.spectral_events, 100 * scene.output.event_threshold,
+          r.event_energy, r.low_band_energy, r.high_band_energy,
+          100 * r.analysis_seconds / r.wall_seconds);
       plotSpectrum(run.out_dir, o.scene, r.trend_slope, r.trend_intercept);
     }
-    std::printf("outputs: %s/{scene.toml, series.csv%s%s%s%s}\n", run.out_dir.string().c_str(),
+    const bool obstacles = !scene.obstacles.empty(), predators = !scene.predators.empty();
+    if (obstacles) {
+      std::printf("obstacles: %ld collisions (new bird-obstacle contacts), %ld ground contacts\n",
+                  r.obstacle_collisions, r.ground_collisions);
+    }
+    if (predators) {
+      const double minutes = r.steps * scene.simulation.dt / 60.0;
+      std::printf("predators: %ld catches from %ld strikes (%.2f catches per minute)\n", r.catches,
+                  r.strikes, minutes > 0 ? r.catches / minutes : 0.0);
+    }
+    if (obstacles || predators) {
+      std::vector<std::string> columns = seriesColumns();
+      const auto world = worldSeriesColumns(scene);
+      columns.insert(columns.end(), world.begin(), world.end());
+      plotWorld(run.out_dir, o.scene, obstacles, predators, [&](const std::string& name) {
+        return int(std::find(columns.begin(), columns.end(), name) - columns.begin()) + 1;
+      });
+    }
+    std::printf("outputs: %s/{scene.toml, series.csv%s%s%s%s%s}\n", run.out_dir.string().c_str(),
                 scene.output.final_state ? ", final_state.csv" : "",
                 scene.output.trajectory_every > 0 ? ", trajectory.csv" : "",
                 scene.output.energy ? ", energy.csv, energy_birds.csv" : "",
                 scene.output.spectrum ? ", spectrum.csv, spectrogram.csv, events.csv, "
-                                        "spectrogram.png, se.png" : "");
+                                        "spectrogram.png, se.png"
+                                      : "",
+                predators   ? ", predators.csv, catches.csv, world.png"
+                : obstacles ? ", world.png"
+                            : "");
   } catch (const NonFiniteError& e) {
     std::fprintf(stderr, "\nerror: the run stopped: %s\n", e.what());
     return 1;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -14,25 +15,54 @@
 #include "flock2/io/csv_writer.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/scene/scene_world.hpp"
+#include "flock2/world/contact_counter.hpp"
 
 namespace flock2 {
 
 const std::vector<std::string>& seriesColumns() {
   static const std::vector<std::string> columns = {
-      "time_s",           "mean_speed_mps",      "polarization",     "largest_cluster_fraction",
-      "subflocks",        "mean_nn_distance_m",  "close_fraction",   "isolated_fraction",
-      "extent1_m",        "extent2_m",           "extent3_m",        "extent_ratio_21",
-      "extent_ratio_31",  "boundary_fraction",   "mean_height_m",    "min_height_m"};
+      "time_s",          "mean_speed_mps",     "polarization",   "largest_cluster_fraction",
+      "subflocks",       "mean_nn_distance_m", "close_fraction", "isolated_fraction",
+      "extent1_m",       "extent2_m",          "extent3_m",      "extent_ratio_21",
+      "extent_ratio_31", "boundary_fraction",  "mean_height_m",  "min_height_m"};
   return columns;
 }
 
 const std::vector<std::string>& summaryColumns() {
-  static const std::vector<std::string> columns = {
-      "seed",         "birds",           "steps",
-      "spectral_events", "event_energy", "low_band_energy",   "high_band_energy",
-      "mean_speed_mps", "polarization",  "largest_cluster_fraction", "subflocks",
-      "mean_nn_distance_m", "extent_ratio_21", "extent_ratio_31", "boundary_fraction",
-      "P_mech_W",     "P_turn_W",        "induced_turn_W",    "wall_s"};
+  static const std::vector<std::string> columns = {"seed",
+                                                   "birds",
+                                                   "steps",
+                                                   "spectral_events",
+                                                   "event_energy",
+                                                   "low_band_energy",
+                                                   "high_band_energy",
+                                                   "mean_speed_mps",
+                                                   "polarization",
+                                                   "largest_cluster_fraction",
+                                                   "subflocks",
+                                                   "mean_nn_distance_m",
+                                                   "extent_ratio_21",
+                                                   "extent_ratio_31",
+                                                   "boundary_fraction",
+                                                   "P_mech_W",
+                                                   "P_turn_W",
+                                                   "induced_turn_W",
+                                                   "obstacle_collisions",
+                                                   "catches",
+                                                   "wall_s"};
+  return columns;
+}
+
+std::vector<std::string> worldSeriesColumns(const Scene& scene) {
+  std::vector<std::string> columns;
+  if (!scene.obstacles.empty()) {
+    columns.insert(columns.end(), {"obstacle_collisions", "ground_collisions", "touching_obstacles",
+                                   "closest_obstacle_m", "seeing_obstacle_fraction"});
+  }
+  if (!scene.predators.empty()) {
+    columns.insert(columns.end(), {"predator_distance_m", "catches", "strikes", "predators_chasing",
+                                   "reacting_fraction"});
+  }
   return columns;
 }
 
@@ -87,7 +117,28 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   mp.close_distance = scene.output.close_distance;
   mp.search_radius = scene.radius;
   FlockMeter meter(mp, scene.periodicBox());
-  CsvWriter series(options.out_dir / "series.csv", seriesColumns());
+  std::vector<std::string> series_columns = seriesColumns();
+  const std::vector<std::string> world_columns = worldSeriesColumns(scene);
+  series_columns.insert(series_columns.end(), world_columns.begin(), world_columns.end());
+  CsvWriter series(options.out_dir / "series.csv", series_columns);
+  std::vector<double> row(series_columns.size());
+
+  // Obstacles: contact events every step; predators: their tracks and catches.
+  std::optional<ContactCounter> contacts;
+  if (!scene.obstacles.empty()) contacts.emplace(flock, instance->obstacles());
+  const Flock* predators = instance->predators();
+  const Hunter* hunter = instance->hunter();
+  std::optional<CsvWriter> predator_csv, catches_csv;
+  FlockSnapshot predator_state;
+  std::size_t catches_written = 0;
+  if (predators) {
+    predator_csv.emplace(
+        options.out_dir / "predators.csv",
+        std::vector<std::string>{"time_s", "predator", "x_m", "y_m", "z_m", "speed_mps", "state",
+                                 "target", "nearest_bird_m"});
+    catches_csv.emplace(options.out_dir / "catches.csv",
+                        std::vector<std::string>{"time_s", "predator", "bird"});
+  }
   std::optional<CsvWriter> trajectory;
   if (scene.output.trajectory_every > 0) {
     trajectory.emplace(options.out_dir / "trajectory.csv",
@@ -103,13 +154,66 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   auto record = [&](long step) {
     flock.readState(state);
     const bool perceived = step > 0;
-    result.last = meter.measure(state, perceived ? instance->boundaryActive()
-                                                 : std::span<const std::uint8_t>{});
+    result.last = meter.measure(
+        state, perceived ? instance->boundaryActive() : std::span<const std::uint8_t>{});
     const FlockMetrics& m = result.last;
-    series.row({step * dt, m.mean_speed, m.polarization, m.largest_cluster_fraction,
-                double(m.subflocks), m.mean_nn_distance, m.close_fraction, m.isolated_fraction,
-                m.extent[0], m.extent[1], m.extent[2], m.ratio21(), m.ratio31(),
-                m.boundary_fraction, m.mean_height, m.min_height});
+    const double base[] = {
+        step * dt,           m.mean_speed,        m.polarization,   m.largest_cluster_fraction,
+        double(m.subflocks), m.mean_nn_distance,  m.close_fraction, m.isolated_fraction,
+        m.extent[0],         m.extent[1],         m.extent[2],      m.ratio21(),
+        m.ratio31(),         m.boundary_fraction, m.mean_height,    m.min_height};
+    std::size_t c = std::copy(std::begin(base), std::end(base), row.begin()) - row.begin();
+    const double n = double(std::max<std::size_t>(1, state.size()));
+    if (contacts) {
+      const double reach = scene.avoidance.look_ahead;
+      double closest = reach;
+      for (std::size_t i = 0; i < state.size(); ++i) {
+        closest =
+            std::min(closest, instance->obstacles().surfaceDistance(state.position[i], closest));
+      }
+      long seeing = 0;
+      if (perceived) {
+        for (double d : instance->avoidance()->sightDistance()) seeing += d < reach;
+      }
+      for (double v : {double(contacts->obstacleCollisions()), double(contacts->groundCollisions()),
+                       double(contacts->touchingObstacles()), closest, double(seeing) / n}) {
+        row[c++] = v;
+      }
+    }
+    if (predators) {
+      predators->readState(predator_state);
+      double nearest = std::numeric_limits<double>::infinity();
+      long chasing = 0;
+      for (std::size_t k = 0; k < predator_state.size(); ++k) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Vec3& p : state.position) {
+          d = std::min(d, scene.periodicBox().displacement(predator_state.position[k], p).norm());
+        }
+        nearest = std::min(nearest, d);
+        const HuntState hs = hunter->state(k);
+        chasing += hs == HuntState::kChase || hs == HuntState::kStrike;
+        predator_csv->row({step * dt, double(k), predator_state.position[k].x(),
+                           predator_state.position[k].y(), predator_state.position[k].z(),
+                           predator_state.velocity[k].norm(), double(hs), double(hunter->target(k)),
+                           d});
+      }
+      long reacting = 0;
+      if (perceived) {
+        for (std::uint8_t r : instance->escape()->reacting()) reacting += r;
+      }
+      for (double v : {nearest, double(hunter->catches().size()), double(hunter->strikes()),
+                       double(chasing), double(reacting) / n}) {
+        row[c++] = v;
+      }
+      const auto caught = hunter->catches();
+      for (; catches_written < caught.size(); ++catches_written) {
+        const Catch& k = caught[catches_written];
+        catches_csv->row({k.time, double(k.predator), double(k.bird)});
+      }
+      predator_csv->flush();
+      catches_csv->flush();
+    }
+    series.row(row);
     series.flush();
   };
   auto recordTrajectory = [&](long step) {
@@ -117,7 +221,8 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     for (std::size_t i = 0; i < state.size(); ++i) {
       const Vec3& p = state.position[i];
       const Vec3& v = state.velocity[i];
-      trajectory->row({double(step), step * dt, double(i), p.x(), p.y(), p.z(), v.x(), v.y(), v.z()});
+      trajectory->row(
+          {double(step), step * dt, double(i), p.x(), p.y(), p.z(), v.x(), v.y(), v.z()});
     }
   };
 
@@ -135,9 +240,9 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     sp.window = int(scene.output.spectrum_window);
     sp.hop = int(scene.output.spectrum_hop);
     spectrum.emplace(flock.size(), 1.0 / dt, sp, options.threads);
-    spectrum_csv.emplace(options.out_dir / "spectrum.csv",
-                         std::vector<std::string>{"time_s", "se_rad2ps4", "low_band_rad2ps4",
-                                                  "high_band_rad2ps4"});
+    spectrum_csv.emplace(
+        options.out_dir / "spectrum.csv",
+        std::vector<std::string>{"time_s", "se_rad2ps4", "low_band_rad2ps4", "high_band_rad2ps4"});
     spectrogram_csv.emplace(options.out_dir / "spectrogram.csv",
                             std::vector<std::string>{"time_s", "frequency_hz", "power_rad2ps4"});
   }
@@ -155,6 +260,12 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     const auto t0 = Clock::now();
     world.stepSimulation(btScalar(dt), 1, btScalar(dt));
     result.step_seconds += seconds(t0);
+    if (contacts) contacts->update(dispatcher);
+    if (predators && predators->fault().set) {
+      series.flush();
+      throw NonFiniteError("predator: " + predators->fault().message() +
+                           "; outputs up to there are in " + options.out_dir.string());
+    }
     if (flock.fault().set) {
       series.flush();
       if (trajectory) trajectory->flush();
@@ -220,8 +331,8 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   if (spectrum) {
     spectrum_csv->flush();
     spectrogram_csv->flush();
-    const SpectralEvents found =
-        findSpectralEvents(spectrum->frames(), scene.simulation.settle_time, scene.output.event_threshold);
+    const SpectralEvents found = findSpectralEvents(
+        spectrum->frames(), scene.simulation.settle_time, scene.output.event_threshold);
     const auto& events = found.events;
     result.trend_slope = found.slope;
     result.trend_intercept = found.intercept;
@@ -239,15 +350,37 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     if (frames) result.low_band_energy /= double(frames), result.high_band_energy /= double(frames);
   }
   result.steps = result.interrupted ? flown : steps;
+  if (contacts) {
+    result.obstacle_collisions = contacts->obstacleCollisions();
+    result.ground_collisions = contacts->groundCollisions();
+  }
+  if (hunter) {
+    result.catches = long(hunter->catches().size());
+    result.strikes = hunter->strikes();
+  }
   if (!result.interrupted) {  // a finished run only
     const FlockMetrics& m = result.last;
     CsvWriter summary(options.out_dir / "summary.csv", summaryColumns());
-    summary.row({double(scene.simulation.seed), double(scene.birdCount()), double(result.steps),
+    summary.row({double(scene.simulation.seed),
+                 double(scene.birdCount()),
+                 double(result.steps),
                  double(result.spectral_events),
-                 result.event_energy, result.low_band_energy, result.high_band_energy,
-                 m.mean_speed, m.polarization, m.largest_cluster_fraction, double(m.subflocks),
-                 m.mean_nn_distance, m.ratio21(), m.ratio31(), m.boundary_fraction,
-                 result.energy.mech, result.energy.turn, result.energy.induced_turn,
+                 result.event_energy,
+                 result.low_band_energy,
+                 result.high_band_energy,
+                 m.mean_speed,
+                 m.polarization,
+                 m.largest_cluster_fraction,
+                 double(m.subflocks),
+                 m.mean_nn_distance,
+                 m.ratio21(),
+                 m.ratio31(),
+                 m.boundary_fraction,
+                 result.energy.mech,
+                 result.energy.turn,
+                 result.energy.induced_turn,
+                 double(result.obstacle_collisions),
+                 double(result.catches),
                  seconds(start)});
   }
   result.stages = flock.stageTimes();

@@ -39,4 +39,25 @@ AltitudeLimits Scene::altitudeLimits() const {
   return {world.ground ? world.ground_height : world.min.y(), world.max.y()};
 }
 
+
+FlightParams Scene::predatorFlightParams() const {
+  FlightParams p = predator_flight;
+  p.stall_angle = predator_stall_angle_deg * kRadPerDeg;
+  p.air_density = flight.air_density;  // one air and one gravity: [world]
+  p.gravity = flight.gravity;
+  return p;
+}
+
+ObstacleAvoidanceParams Scene::avoidanceParams() const {
+  ObstacleAvoidanceParams p = avoidance;
+  p.ray_angle = avoidance_ray_angle_deg * kRadPerDeg;
+  return p;
+}
+
+PredatorEscapeParams Scene::escapeParams() const {
+  PredatorEscapeParams p = escape;
+  p.field_of_view = escape_fov_deg * kRadPerDeg;
+  return p;
+}
+
 }  // namespace flock2

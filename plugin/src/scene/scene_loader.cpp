@@ -15,6 +15,7 @@
 
 #include "flock2/flight/flight_model.hpp"
 #include "flock2/version.hpp"
+#include "flock2/world/triangle_mesh.hpp"
 
 namespace flock2 {
 
@@ -32,14 +33,29 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Paper symbols users may reach for, mapped to this project's key names (for did-you-mean).
 const std::map<std::string, std::string> kAliases = {
-    {"k_avoid", "avoid"},         {"k_align", "align"},          {"k_cohes", "cohesion"},
-    {"k_coh", "cohesion"},        {"k_cohesion", "cohesion"},    {"k_bound", "boundary"},
-    {"b", "boundary_size"},       {"n_topo", "neighbors"},       {"neighbours", "neighbors"},
-    {"k_r", "reaction_time"},     {"reaction_speed", "reaction_time"},
-    {"k_s", "dynamic_stability"}, {"k_power", "thrust"},         {"power", "thrust"},
-    {"v_min", "min_speed"},       {"v_max", "max_speed"},        {"c_l", "lift_coefficient"},
-    {"c_d", "drag_coefficient"},  {"rho", "air_density"},        {"field_of_view", "fov"},
-    {"t_start", "settle_time"},   {"t_sim", "duration"},         {"num_birds", "count"},
+    {"k_avoid", "avoid"},
+    {"k_align", "align"},
+    {"k_cohes", "cohesion"},
+    {"k_coh", "cohesion"},
+    {"k_cohesion", "cohesion"},
+    {"k_bound", "boundary"},
+    {"b", "boundary_size"},
+    {"n_topo", "neighbors"},
+    {"neighbours", "neighbors"},
+    {"k_r", "reaction_time"},
+    {"reaction_speed", "reaction_time"},
+    {"k_s", "dynamic_stability"},
+    {"k_power", "thrust"},
+    {"power", "thrust"},
+    {"v_min", "min_speed"},
+    {"v_max", "max_speed"},
+    {"c_l", "lift_coefficient"},
+    {"c_d", "drag_coefficient"},
+    {"rho", "air_density"},
+    {"field_of_view", "fov"},
+    {"t_start", "settle_time"},
+    {"t_sim", "duration"},
+    {"num_birds", "count"},
     {"flocks", "flock"},
 };
 
@@ -113,19 +129,32 @@ struct Range {
            (std::isinf(hi) ? "inf" : fmt(hi)) + (hi_open ? ")" : "]");
   }
 };
-Range atLeast(double lo) { return {lo, kInf, false, true}; }
-Range above(double lo) { return {lo, kInf, true, true}; }
-Range between(double lo, double hi) { return {lo, hi, false, false}; }
+Range atLeast(double lo) {
+  return {lo, kInf, false, true};
+}
+Range above(double lo) {
+  return {lo, kInf, true, true};
+}
+Range between(double lo, double hi) {
+  return {lo, hi, false, false};
+}
 
 const char* typeName(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -146,7 +175,8 @@ class TableReader {
     const toml::node* n = take(key);
     if (!n) return;
     const auto v = n->value<double>();
-    if (!n->is_number() || !v) return wrong(*n, key, std::string("a number in ") + range.text() + unit);
+    if (!n->is_number() || !v)
+      return wrong(*n, key, std::string("a number in ") + range.text() + unit);
     if (!range.contains(*v)) {
       return ctx_.error(at(*n, key), label(key) + "expected a number in " + range.text() + unit +
                                          ", got " + shown(*n));
@@ -157,12 +187,13 @@ class TableReader {
                const char* unit) {
     const toml::node* n = take(key);
     if (!n) return;
-    const std::string expected = "an integer in [" + std::to_string(lo) + ", " +
-                                 std::to_string(hi) + "]" + unit;
+    const std::string expected =
+        "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" + unit;
     if (!n->is_integer()) return wrong(*n, key, expected);
     const std::int64_t v = *n->value<std::int64_t>();
-    if (v < lo || v > hi) return ctx_.error(at(*n, key), label(key) + "expected " + expected +
-                                                             ", got " + std::to_string(v));
+    if (v < lo || v > hi)
+      return ctx_.error(at(*n, key),
+                        label(key) + "expected " + expected + ", got " + std::to_string(v));
     out = v;
   }
   void boolean(const char* key, bool& out) {
@@ -179,10 +210,18 @@ class TableReader {
     if (!n->is_string()) return wrong(*n, key, "one of " + list);
     const std::string v = *n->value<std::string>();
     if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
-      return ctx_.error(at(*n, key), label(key) + "expected one of " + list + ", got \"" + v + "\"");
+      return ctx_.error(at(*n, key),
+                        label(key) + "expected one of " + list + ", got \"" + v + "\"");
     }
     out = v;
   }
+  void text(const char* key, std::string& out) {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (!n->is_string()) return wrong(*n, key, "a string");
+    out = *n->value<std::string>();
+  }
+  const toml::node* node(const char* key) const { return table_ ? table_->get(key) : nullptr; }
   void vec3(const char* key, Vec3& out, const char* unit) {
     const toml::node* n = take(key);
     if (!n) return;
@@ -224,7 +263,12 @@ class TableReader {
     known_.emplace_back(key);
     return table_ ? table_->get(key) : nullptr;
   }
-  std::string path(const char* key) const { return section_ + "." + key; }
+  // The --set path of a key: "flock 0" + "count" -> "flock.0.count".
+  std::string path(const char* key) const {
+    std::string p = section_ + "." + key;
+    std::replace(p.begin(), p.end(), ' ', '.');
+    return p;
+  }
   std::string at(const toml::node& n, const char* key) const {
     return ctx_.where(n.source(), path(key));
   }
@@ -286,8 +330,7 @@ void applyOverride(toml::table& root, const std::string& text, Context& ctx) {
   }
 }
 
-void readFlight(TableReader& r, Scene& s) {
-  FlightParams& f = s.flight;
+void readFlight(TableReader& r, FlightParams& f, double& stall_angle_deg) {
   r.number("mass", f.mass, above(0), " kg");
   r.number("wing_area", f.wing_area, above(0), " m^2");
   r.number("wing_span", f.wing_span, above(0), " m");
@@ -296,7 +339,7 @@ void readFlight(TableReader& r, Scene& s) {
   f.inertia = {inertia.x(), inertia.y(), inertia.z()};
   r.number("lift_coefficient", f.lift_coefficient_trim, above(0), "");
   r.number("drag_coefficient", f.drag_coefficient_trim, above(0), "");
-  r.number("stall_angle", s.stall_angle_deg, {0, 45, true, true}, " degrees");
+  r.number("stall_angle", stall_angle_deg, {0, 45, true, true}, " degrees");
   r.number("stall_sharpness", f.stall_sharpness, above(0), " per rad");
   r.number("usable_lift_fraction", f.usable_lift_fraction, {0, 1, true, false}, "");
   r.number("thrust", f.thrust, atLeast(0), " N");
@@ -338,31 +381,88 @@ void readSpawn(TableReader& r, FlockSpawn& f) {
   r.number("heading_spread", f.heading_spread, between(0, 360), " degrees");
 }
 
+void readObstacle(TableReader& r, ObstacleSpec& o) {
+  r.choice("shape", o.shape, {"box", "sphere", "cylinder", "capsule", "mesh"});
+  r.text("mesh", o.mesh);
+  r.boolean("convex", o.convex);
+  r.vec3("size", o.size, " m");
+  r.number("radius", o.radius, above(0), " m");
+  r.number("height", o.height, above(0), " m");
+  r.vec3("position", o.position, " m");
+  r.vec3("rotation", o.rotation, " degrees about x, y, z");
+  r.vec3("scale", o.scale, " (per axis)");
+}
+
+void readPredator(TableReader& r, PredatorSpawn& p) {
+  r.vec3("position", p.position, " m");
+  r.number("heading", p.heading, between(-360, 360), " degrees");
+  r.number("speed", p.speed, above(0), " m/s");
+}
+
+void readHunt(TableReader& r, HuntParams& h) {
+  std::string target = h.target == TargetRule::kNearest      ? "nearest"
+                       : h.target == TargetRule::kPeripheral ? "peripheral"
+                                                             : "isolated";
+  r.choice("target", target, {"nearest", "peripheral", "isolated"});
+  h.target = target == "nearest"      ? TargetRule::kNearest
+             : target == "peripheral" ? TargetRule::kPeripheral
+                                      : TargetRule::kIsolated;
+  r.number("cruise_height", h.cruise_height, between(-1e4, 1e4), " m");
+  r.number("cruise_radius", h.cruise_radius, above(0), " m");
+  r.number("cruise_time", h.cruise_time, atLeast(0), " s");
+  r.number("chase_time", h.chase_time, above(0), " s");
+  r.number("strike_distance", h.strike_distance, above(0), " m");
+  r.number("strike_time", h.strike_time, above(0), " s");
+  r.number("catch_radius", h.catch_radius, above(0), " m");
+  r.number("recover_time", h.recover_time, atLeast(0), " s");
+  r.number("chase_gain", h.chase_gain, above(0), "");
+  r.number("strike_gain", h.strike_gain, above(0), "");
+  r.number("lead_time", h.lead_time, atLeast(0), " s");
+}
+
+// Mesh paths: relative to the scene file's folder (to the working folder for --set and for
+// text without a file), stored absolute.
+std::string resolveMeshPath(const std::string& mesh, const toml::node* node, const Context& ctx) {
+  std::filesystem::path p(mesh);
+  if (p.is_absolute() || mesh.empty()) return mesh;
+  const bool from_file = node && node->source().begin.line != 0 && !ctx.file.empty();
+  const std::filesystem::path base =
+      from_file ? std::filesystem::path(ctx.file).parent_path() : std::filesystem::path();
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(base / p, ec);
+  return ec ? mesh : abs.lexically_normal().string();
+}
+
 // Checks that need several keys at once.
 void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableReader& world,
-                       TableReader& flight, TableReader& output,
-                       std::vector<TableReader>& flocks) {
+                       TableReader& flight, TableReader& output, std::vector<TableReader>& flocks) {
   const WorldSettings& w = s.world;
   for (int a = 0; a < 3; ++a) {
     if (!(w.min[a] < w.max[a])) {
-      ctx.error(world.whereOf("max"), world.label("max") + "every component of max must exceed "
+      ctx.error(world.whereOf("max"), world.label("max") +
+                                          "every component of max must exceed "
                                           "min (the bounds are empty along " +
                                           std::string(1, "xyz"[a]) + ")");
     }
   }
-  if (w.wrap && (w.max.x() - w.min.x() < 2 * s.radius + 1 || w.max.z() - w.min.z() < 2 * s.radius + 1)) {
-    ctx.error(world.whereOf("wrap"), world.label("wrap") + "a wrapped world must be at least 2 R + "
+  if (w.wrap &&
+      (w.max.x() - w.min.x() < 2 * s.radius + 1 || w.max.z() - w.min.z() < 2 * s.radius + 1)) {
+    ctx.error(world.whereOf("wrap"), world.label("wrap") +
+                                         "a wrapped world must be at least 2 R + "
                                          "1 m wide in x and z (R = [social] radius = " +
-                                         fmt(s.radius) + " m); widen the bounds or set wrap = false");
+                                         fmt(s.radius) +
+                                         " m); widen the bounds or set wrap = false");
   }
   if (w.ground && (w.ground_height < w.min.y() || w.ground_height >= w.max.y())) {
-    ctx.error(world.whereOf("ground_height"), world.label("ground_height") +
-                                                  "must lie in [min.y, max.y) of the bounds");
+    ctx.error(world.whereOf("ground_height"),
+              world.label("ground_height") + "must lie in [min.y, max.y) of the bounds");
   }
   const SimulationSettings& sm = s.simulation;
   if (sm.settle_time >= sm.duration) {
-    ctx.error(sim.whereOf("settle_time"), sim.label("settle_time") + "must be shorter than "
-                                              "duration (" + fmt(sm.duration) + " s)");
+    ctx.error(sim.whereOf("settle_time"), sim.label("settle_time") +
+                                              "must be shorter than "
+                                              "duration (" +
+                                              fmt(sm.duration) + " s)");
   }
   if (sm.dt > sm.duration) {
     ctx.error(sim.whereOf("dt"), sim.label("dt") + "must not exceed duration");
@@ -372,7 +472,8 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
               output.label("series_interval") + "must be at least dt (" + fmt(sm.dt) + " s)");
   }
   if (sm.model == "reynolds" && sm.steering != "torque") {
-    ctx.error(sim.whereOf("steering"), sim.label("steering") + "applies to model = \"flock2\" "
+    ctx.error(sim.whereOf("steering"), sim.label("steering") +
+                                           "applies to model = \"flock2\" "
                                            "only; remove it for the Reynolds model");
   }
   if (sm.model == "reynolds" && s.reynolds.min_speed >= s.flight.max_speed) {
@@ -400,13 +501,14 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
     TableReader& r = flocks[i];
     if (lo.y() < floor_y || hi.y() > w.max.y()) {
       ctx.error(r.whereOf("center"), r.label("center") + "the spawn region (y " + fmt(lo.y()) +
-                                         " to " + fmt(hi.y()) + " m) must lie between the ground (" +
-                                         fmt(floor_y) + " m) and the ceiling (" + fmt(w.max.y()) +
-                                         " m)");
+                                         " to " + fmt(hi.y()) +
+                                         " m) must lie between the ground (" + fmt(floor_y) +
+                                         " m) and the ceiling (" + fmt(w.max.y()) + " m)");
     }
-    if (!w.wrap && (lo.x() < w.min.x() || hi.x() > w.max.x() || lo.z() < w.min.z() ||
-                    hi.z() > w.max.z())) {
-      ctx.error(r.whereOf("center"), r.label("center") + "the spawn region leaves the bounds in x "
+    if (!w.wrap &&
+        (lo.x() < w.min.x() || hi.x() > w.max.x() || lo.z() < w.min.z() || hi.z() > w.max.z())) {
+      ctx.error(r.whereOf("center"), r.label("center") +
+                                         "the spawn region leaves the bounds in x "
                                          "or z, which only a wrapped world allows");
     }
     if (f.shape == "box" && (f.size.minCoeff() <= 0)) {
@@ -418,6 +520,97 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
   }
 }
 
+// Obstacles and predators: shape-specific keys, mesh files, spawns inside the world.
+void checkWorldObjects(const Scene& s, Context& ctx, TableReader& sim, TableReader& predator_flight,
+                       TableReader& hunt, std::vector<TableReader>& obstacles,
+                       std::vector<TableReader>& predators) {
+  if (s.simulation.model == "reynolds" && (!s.obstacles.empty() || !s.predators.empty())) {
+    ctx.error(sim.whereOf("model"), sim.label("model") +
+                                        "obstacles and predators steer by turn "
+                                        "demands, which the Reynolds baseline does not use; "
+                                        "use model = \"flock2\" or remove them");
+  }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const ObstacleSpec& o = s.obstacles[i];
+    TableReader& r = obstacles[i];
+    if (o.shape == "mesh") {
+      if (o.mesh.empty()) {
+        ctx.error(r.whereOf("shape"), r.label("mesh") +
+                                          "shape = \"mesh\" needs a mesh file "
+                                          "(mesh = \"path/to/file.obj\")");
+        continue;
+      }
+      if (!(o.scale.minCoeff() > 0)) {
+        ctx.error(r.whereOf("scale"), r.label("scale") + "every component must be > 0");
+      }
+      try {
+        const TriangleMesh m = loadTriangleMesh(o.mesh);
+        if (m.triangleCount() < 4 && o.convex) {
+          ctx.error(r.whereOf("mesh"), r.label("mesh") + o.mesh +
+                                           ": a convex obstacle needs at "
+                                           "least 4 triangles");
+        }
+      } catch (const MeshError& e) {
+        ctx.error(r.whereOf("mesh"), r.label("mesh") + e.what());
+      }
+    } else if (!o.mesh.empty()) {
+      ctx.error(
+          r.whereOf("mesh"),
+          r.label("mesh") + "a mesh file needs shape = \"mesh\" (shape is \"" + o.shape + "\")");
+    }
+    // Keys that do not apply to the shape are mistakes, not silently ignored.
+    const std::map<std::string, std::vector<const char*>> unused = {
+        {"box", {"radius", "height", "convex", "scale"}},
+        {"sphere", {"size", "height", "convex", "scale"}},
+        {"cylinder", {"size", "convex", "scale"}},
+        {"capsule", {"size", "convex", "scale"}},
+        {"mesh", {"size", "radius", "height"}}};
+    for (const char* key : unused.at(o.shape)) {
+      if (r.node(key)) {
+        ctx.error(r.whereOf(key), r.label(key) + "does not apply to shape = \"" + o.shape + "\"");
+      }
+    }
+    if (o.shape == "box" && !(o.size.minCoeff() > 0)) {
+      ctx.error(r.whereOf("size"), r.label("size") + "every edge must be > 0 m");
+    }
+    if (o.shape == "capsule" && o.height < 2 * o.radius) {
+      ctx.error(r.whereOf("height"), r.label("height") +
+                                         "a capsule's height (caps included) must "
+                                         "be at least 2 radius (" +
+                                         fmt(2 * o.radius) + " m)");
+    }
+  }
+  const WorldSettings& w = s.world;
+  for (std::size_t i = 0; i < s.predators.size(); ++i) {
+    const PredatorSpawn& p = s.predators[i];
+    const double floor_y = w.ground ? w.ground_height : w.min.y();
+    if (p.position.y() <= floor_y || p.position.y() >= w.max.y() ||
+        (!w.wrap && (p.position.x() < w.min.x() || p.position.x() > w.max.x() ||
+                     p.position.z() < w.min.z() || p.position.z() > w.max.z()))) {
+      ctx.error(predators[i].whereOf("position"),
+                predators[i].label("position") + "must lie inside the world, above the ground");
+    }
+  }
+  if (!s.predators.empty()) {
+    if (s.predator_flight.min_speed >= s.predator_flight.max_speed) {
+      ctx.error(predator_flight.whereOf("min_speed"),
+                predator_flight.label("min_speed") + "must be below max_speed");
+    } else {
+      try {
+        FlightModel model(s.predatorFlightParams());
+      } catch (const std::invalid_argument& e) {
+        ctx.error(predator_flight.whereOf("mass"), std::string("[predator_flight] ") + e.what());
+      }
+    }
+    if (s.hunt.catch_radius >= s.hunt.strike_distance) {
+      ctx.error(hunt.whereOf("catch_radius"), hunt.label("catch_radius") +
+                                                  "must be smaller than "
+                                                  "strike_distance (" +
+                                                  fmt(s.hunt.strike_distance) + " m)");
+    }
+  }
+}
+
 Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> overrides) {
   for (const std::string& o : overrides) applyOverride(root, o, ctx);
   Scene s;
@@ -425,8 +618,8 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   auto section = [&](const char* name) -> const toml::table* {
     const toml::node* n = root.get(name);
     if (n && !n->is_table()) {
-      ctx.error(ctx.where(n->source(), name), std::string("[") + name + "] must be a table, got " +
-                                                  typeName(*n));
+      ctx.error(ctx.where(n->source(), name),
+                std::string("[") + name + "] must be a table, got " + typeName(*n));
       return nullptr;
     }
     return n ? n->as_table() : nullptr;
@@ -452,7 +645,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   world.number("ground_height", s.world.ground_height, {-1e6, 1e6, false, false}, " m");
 
   TableReader flight(section("flight"), "flight", ctx);
-  readFlight(flight, s);
+  readFlight(flight, s.flight, s.stall_angle_deg);
   TableReader social(section("social"), "social", ctx);
   readSocial(social, s);
   TableReader reynolds(section("reynolds"), "reynolds", ctx);
@@ -474,35 +667,74 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   output.integer("min_subflock", s.output.min_subflock, 1, 1'000'000'000, " birds");
   output.number("close_distance", s.output.close_distance, above(0), " m");
 
-  std::vector<TableReader> flocks;
-  if (const toml::node* n = root.get("flock")) {
+  TableReader avoidance(section("avoidance"), "avoidance", ctx);
+  avoidance.number("look_ahead", s.avoidance.look_ahead, above(0), " m");
+  avoidance.number("ray_angle", s.avoidance_ray_angle_deg, {0, 90, false, true}, " degrees");
+  avoidance.number("strength", s.avoidance.strength, atLeast(0), "");
+  TableReader predator_flight(section("predator_flight"), "predator_flight", ctx);
+  readFlight(predator_flight, s.predator_flight, s.predator_stall_angle_deg);
+  TableReader hunt(section("hunt"), "hunt", ctx);
+  readHunt(hunt, s.hunt);
+  TableReader escape(section("escape"), "escape", ctx);
+  escape.number("detection_radius", s.escape.detection_radius, above(0), " m");
+  escape.number("fov", s.escape_fov_deg, between(0, 360), " degrees");
+  escape.number("strength", s.escape.strength, atLeast(0), "");
+
+  // Arrays of tables: [[flock]], [[obstacle]], [[predator]].
+  auto readArray = [&](const char* name, const char* what, std::vector<TableReader>& readers,
+                       auto&& read) {
+    const toml::node* n = root.get(name);
+    if (!n) return;
     const toml::array* arr = n->as_array();
     if (!arr || !arr->is_array_of_tables()) {
-      ctx.error(ctx.where(n->source(), "flock"), "flock must be written [[flock]] (an array of "
-                                                 "tables, one per group of birds)");
-    } else {
-      for (std::size_t i = 0; i < arr->size(); ++i) {
-        flocks.emplace_back(arr->get(i)->as_table(), "flock " + std::to_string(i), ctx);
-        s.flocks.emplace_back();
-        readSpawn(flocks.back(), s.flocks.back());
-      }
+      ctx.error(ctx.where(n->source(), name), std::string(name) + " must be written [[" + name +
+                                                  "]] (an array of tables, one per " + what + ")");
+      return;
     }
-  }
-  const std::vector<std::string> tables = {"simulation", "world",  "flight", "social",
-                                           "reynolds",   "output", "flock"};
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      readers.emplace_back(arr->get(i)->as_table(), std::string(name) + " " + std::to_string(i),
+                           ctx);
+      read(readers.back());
+    }
+  };
+  std::vector<TableReader> flocks, obstacles, predators;
+  readArray("flock", "group of birds", flocks, [&](TableReader& r) {
+    s.flocks.emplace_back();
+    readSpawn(r, s.flocks.back());
+  });
+  readArray("obstacle", "obstacle", obstacles, [&](TableReader& r) {
+    s.obstacles.emplace_back();
+    readObstacle(r, s.obstacles.back());
+    s.obstacles.back().mesh = resolveMeshPath(s.obstacles.back().mesh, r.node("mesh"), ctx);
+  });
+  readArray("predator", "predator", predators, [&](TableReader& r) {
+    s.predators.emplace_back();
+    readPredator(r, s.predators.back());
+  });
+  const std::vector<std::string> tables = {
+      "simulation", "world",     "flight",   "social",          "reynolds", "output", "flock",
+      "obstacle",   "avoidance", "predator", "predator_flight", "hunt",     "escape"};
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
     std::string msg = "unknown table or key \"" + key + "\"";
     const std::string sg = suggestion(key, tables);
     msg += sg.empty() ? "; expected one of [simulation], [world], [flight], [social], [reynolds], "
-                        "[output], [[flock]]"
+                        "[output], [[flock]], [[obstacle]], [avoidance], [[predator]], "
+                        "[predator_flight], [hunt], [escape]"
                       : "; did you mean \"" + sg + "\"?";
     ctx.error(ctx.where(k.source(), key), msg);
   }
-  for (TableReader* r : {&sim, &world, &flight, &social, &reynolds, &output}) r->finish();
-  for (TableReader& r : flocks) r.finish();
+  for (TableReader* r : {&sim, &world, &flight, &social, &reynolds, &output, &avoidance,
+                         &predator_flight, &hunt, &escape}) {
+    r->finish();
+  }
+  for (auto* list : {&flocks, &obstacles, &predators}) {
+    for (TableReader& r : *list) r.finish();
+  }
   if (ctx.errors.empty()) checkCombinations(s, ctx, sim, world, flight, output, flocks);
+  if (ctx.errors.empty())
+    checkWorldObjects(s, ctx, sim, predator_flight, hunt, obstacles, predators);
   if (!ctx.errors.empty()) throw SceneError(ctx.errors);
   return s;
 }
@@ -516,8 +748,8 @@ Scene parseScene(const std::string& text, const std::string& name,
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw SceneError({ctx.where(e.source(), "") + ": TOML syntax error: " +
-                      std::string(e.description())});
+    throw SceneError(
+        {ctx.where(e.source(), "") + ": TOML syntax error: " + std::string(e.description())});
   }
   return readScene(root, ctx, overrides);
 }
@@ -530,21 +762,68 @@ Scene loadScene(const std::filesystem::path& path, std::span<const std::string> 
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw SceneError({name + ": cannot open the scene file (" +
-                      std::string(std::filesystem::exists(path, ec) ? "permission denied"
-                                                                    : "no such file") + ")"});
+    throw SceneError(
+        {name + ": cannot open the scene file (" +
+         std::string(std::filesystem::exists(path, ec) ? "permission denied" : "no such file") +
+         ")"});
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
   return parseScene(buffer.str(), name, overrides);
 }
 
+namespace {
+
+// One flight table ([flight] or [predator_flight]); air density and gravity live in [world].
+void writeFlight(std::ostringstream& o, const FlightParams& f, double stall_deg,
+                 const char* table) {
+  auto num = [&o](const char* key, double v) { o << key << " = " << fmt(v) << "\n"; };
+  o << "\n[" << table << "]\n";
+  num("mass", f.mass);
+  num("wing_area", f.wing_area);
+  num("wing_span", f.wing_span);
+  o << "inertia = [" << fmt(f.inertia.roll) << ", " << fmt(f.inertia.yaw) << ", "
+    << fmt(f.inertia.pitch) << "]\n";
+  num("lift_coefficient", f.lift_coefficient_trim);
+  num("drag_coefficient", f.drag_coefficient_trim);
+  num("stall_angle", stall_deg);
+  num("stall_sharpness", f.stall_sharpness);
+  num("usable_lift_fraction", f.usable_lift_fraction);
+  num("thrust", f.thrust);
+  num("min_speed", f.min_speed);
+  num("max_speed", f.max_speed);
+  num("speed_band_gain", f.speed_band_gain);
+  num("reaction_time", f.reaction_time);
+  num("dynamic_stability", f.dynamic_stability);
+  num("attitude_bandwidth", f.attitude_bandwidth);
+  num("attitude_damping", f.attitude_damping);
+  num("level_gain", f.level_gain);
+}
+
+}  // namespace
+
 std::string resolvedSceneToml(const Scene& s) {
   std::ostringstream o;
   auto num = [&o](const char* key, double v) { o << key << " = " << fmt(v) << "\n"; };
   auto integer = [&o](const char* key, std::int64_t v) { o << key << " = " << v << "\n"; };
-  auto boolean = [&o](const char* key, bool v) { o << key << " = " << (v ? "true" : "false") << "\n"; };
-  auto text = [&o](const char* key, const std::string& v) { o << key << " = \"" << v << "\"\n"; };
+  auto boolean = [&o](const char* key, bool v) {
+    o << key << " = " << (v ? "true" : "false") << "\n";
+  };
+  auto text = [&o](const char* key, const std::string& v) {  // a TOML basic string, escaped
+    o << key << " = \"";
+    for (const char c : v) {
+      if (c == '"' || c == '\\') {
+        o << '\\' << c;
+      } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(static_cast<unsigned char>(c)));
+        o << buf;
+      } else {
+        o << c;
+      }
+    }
+    o << "\"\n";
+  };
   auto vec = [&o](const char* key, const Vec3& v) {
     o << key << " = [" << fmt(v.x()) << ", " << fmt(v.y()) << ", " << fmt(v.z()) << "]\n";
   };
@@ -566,26 +845,7 @@ std::string resolvedSceneToml(const Scene& s) {
   vec("wind", s.world.wind);
   boolean("ground", s.world.ground);
   num("ground_height", s.world.ground_height);
-  const FlightParams& f = s.flight;
-  o << "\n[flight]\n";
-  num("mass", f.mass);
-  num("wing_area", f.wing_area);
-  num("wing_span", f.wing_span);
-  vec("inertia", Vec3(f.inertia.roll, f.inertia.yaw, f.inertia.pitch));
-  num("lift_coefficient", f.lift_coefficient_trim);
-  num("drag_coefficient", f.drag_coefficient_trim);
-  num("stall_angle", s.stall_angle_deg);
-  num("stall_sharpness", f.stall_sharpness);
-  num("usable_lift_fraction", f.usable_lift_fraction);
-  num("thrust", f.thrust);
-  num("min_speed", f.min_speed);
-  num("max_speed", f.max_speed);
-  num("speed_band_gain", f.speed_band_gain);
-  num("reaction_time", f.reaction_time);
-  num("dynamic_stability", f.dynamic_stability);
-  num("attitude_bandwidth", f.attitude_bandwidth);
-  num("attitude_damping", f.attitude_damping);
-  num("level_gain", f.level_gain);
+  writeFlight(o, s.flight, s.stall_angle_deg, "flight");
   const SocialParams& p = s.social;
   o << "\n[social]\n";
   num("avoid", p.avoid);
@@ -618,6 +878,53 @@ std::string resolvedSceneToml(const Scene& s) {
     num("heading", fl.heading);
     num("heading_spread", fl.heading_spread);
   }
+  for (const ObstacleSpec& ob : s.obstacles) {
+    o << "\n[[obstacle]]\n";
+    text("shape", ob.shape);
+    if (ob.shape == "mesh") {
+      text("mesh", ob.mesh);
+      boolean("convex", ob.convex);
+      vec("scale", ob.scale);
+    } else if (ob.shape == "box") {
+      vec("size", ob.size);
+    } else {
+      num("radius", ob.radius);
+      if (ob.shape != "sphere") num("height", ob.height);
+    }
+    vec("position", ob.position);
+    vec("rotation", ob.rotation);
+  }
+  o << "\n[avoidance]\n";
+  num("look_ahead", s.avoidance.look_ahead);
+  num("ray_angle", s.avoidance_ray_angle_deg);
+  num("strength", s.avoidance.strength);
+  for (const PredatorSpawn& pr : s.predators) {
+    o << "\n[[predator]]\n";
+    vec("position", pr.position);
+    num("heading", pr.heading);
+    num("speed", pr.speed);
+  }
+  writeFlight(o, s.predator_flight, s.predator_stall_angle_deg, "predator_flight");
+  const HuntParams& h = s.hunt;
+  o << "\n[hunt]\n";
+  text("target", h.target == TargetRule::kNearest      ? "nearest"
+                 : h.target == TargetRule::kPeripheral ? "peripheral"
+                                                       : "isolated");
+  num("cruise_height", h.cruise_height);
+  num("cruise_radius", h.cruise_radius);
+  num("cruise_time", h.cruise_time);
+  num("chase_time", h.chase_time);
+  num("strike_distance", h.strike_distance);
+  num("strike_time", h.strike_time);
+  num("catch_radius", h.catch_radius);
+  num("recover_time", h.recover_time);
+  num("chase_gain", h.chase_gain);
+  num("strike_gain", h.strike_gain);
+  num("lead_time", h.lead_time);
+  o << "\n[escape]\n";
+  num("detection_radius", s.escape.detection_radius);
+  num("fov", s.escape_fov_deg);
+  num("strength", s.escape.strength);
   o << "\n[output]\n";
   num("series_interval", s.output.series_interval);
   boolean("final_state", s.output.final_state);

@@ -3,7 +3,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -14,8 +16,12 @@ namespace flock2 {
 namespace {
 
 // Uniform double in [0, 1) from 53 random bits: the same on every platform for one seed.
-double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
-double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
+double uniform01(std::mt19937_64& rng) {
+  return double(rng() >> 11) * 0x1.0p-53;
+}
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * uniform01(rng);
+}
 
 // Ground slab thickness [m] and how far it reaches past the bounds [m] (ours).
 constexpr double kGroundThickness = 2.0;
@@ -27,26 +33,79 @@ SceneInstance::SceneInstance(btDiscreteDynamicsWorld& world, const Scene& scene)
     : world_(world), scene_(scene) {}
 
 SceneInstance::~SceneInstance() {
+  predators_.reset();
   flock_.reset();
-  if (ground_) world_.removeRigidBody(ground_.get());
+  obstacles_.reset();
 }
+
+const btCollisionObject* SceneInstance::ground() const {
+  return has_ground_ ? &obstacles_->object(0) : nullptr;
+}
+
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// Rotation of an [[obstacle]]: about x, then y, then z (world axes) [deg].
+Quat obstacleRotation(const Vec3& degrees) {
+  return Quat(Eigen::AngleAxisd(degrees.z() * kRadPerDeg, Vec3::UnitZ()) *
+              Eigen::AngleAxisd(degrees.y() * kRadPerDeg, Vec3::UnitY()) *
+              Eigen::AngleAxisd(degrees.x() * kRadPerDeg, Vec3::UnitX()));
+}
+
+// The scene's obstacles; mesh files read once per (file, scale).
+void addObstacles(ObstacleField& field, const Scene& scene) {
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>>
+      meshes;
+  for (const ObstacleSpec& o : scene.obstacles) {
+    ObstacleShape shape;
+    if (o.shape == "box") {
+      shape.kind = ObstacleShape::Kind::kBox;
+      shape.size = o.size;
+    } else if (o.shape == "sphere") {
+      shape.kind = ObstacleShape::Kind::kSphere;
+      shape.radius = o.radius;
+    } else if (o.shape == "cylinder" || o.shape == "capsule") {
+      shape.kind =
+          o.shape == "cylinder" ? ObstacleShape::Kind::kCylinder : ObstacleShape::Kind::kCapsule;
+      shape.radius = o.radius;
+      shape.height = o.height;
+    } else {
+      shape.kind = o.convex ? ObstacleShape::Kind::kConvexMesh : ObstacleShape::Kind::kMesh;
+      auto& mesh = meshes[{o.mesh, {o.scale.x(), o.scale.y(), o.scale.z()}}];
+      if (!mesh) {
+        TriangleMesh m = loadTriangleMesh(o.mesh);
+        for (std::size_t v = 0; v < m.vertexCount(); ++v) {
+          for (int a = 0; a < 3; ++a)
+            m.vertices[3 * v + a] = float(m.vertices[3 * v + a] * o.scale[a]);
+        }
+        m.min = m.min.cwiseProduct(o.scale), m.max = m.max.cwiseProduct(o.scale);
+        mesh = std::make_shared<const TriangleMesh>(std::move(m));
+      }
+      shape.mesh = mesh;
+    }
+    field.add(shape, {o.position, obstacleRotation(o.rotation)});
+  }
+}
+
+}  // namespace
 
 std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, const Scene& scene,
                                                int threads) {
   std::unique_ptr<SceneInstance> inst(new SceneInstance(world, scene));
   const WorldSettings& w = scene.world;
-  if (w.ground) {
-    const Vec3 half(0.5 * (w.max.x() - w.min.x()) + kGroundOverhang, 0.5 * kGroundThickness,
-                    0.5 * (w.max.z() - w.min.z()) + kGroundOverhang);
-    inst->ground_shape_ = std::make_unique<btBoxShape>(detail::toBullet(half));
-    btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, inst->ground_shape_.get());
+  inst->obstacles_ = std::make_unique<ObstacleField>(world);
+  if (w.ground) {  // the altitude band keeps birds off it, so rays do not look for it
+    ObstacleShape slab;
+    slab.kind = ObstacleShape::Kind::kBox;
+    slab.size = Vec3(w.max.x() - w.min.x() + 2 * kGroundOverhang, kGroundThickness,
+                     w.max.z() - w.min.z() + 2 * kGroundOverhang);
     const Vec3 centre(0.5 * (w.min.x() + w.max.x()), w.ground_height - 0.5 * kGroundThickness,
                       0.5 * (w.min.z() + w.max.z()));
-    info.m_startWorldTransform.setOrigin(detail::toBullet(centre));
-    inst->ground_ = std::make_unique<btRigidBody>(info);
-    world.addRigidBody(inst->ground_.get(), btBroadphaseProxy::StaticFilter,
-                       btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    inst->obstacles_->add(slab, {centre, Quat::Identity()}, false);
+    inst->has_ground_ = true;
   }
+  addObstacles(*inst->obstacles_, scene);
 
   const PeriodicBox box = scene.periodicBox();
   inst->flock_ = std::make_unique<Flock>(world, scene.flightParams(), w.wind);
@@ -57,9 +116,8 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
   NeighbourParams neighbours = scene.neighbourParams();
   const bool boundary_used = scene.simulation.model == "flock2" && scene.social.boundary > 0 &&
                              scene.social.boundary_size > 0;
-  neighbours.count_cap =
-      std::max({1, neighbours.neighbours,
-                boundary_used ? int(std::ceil(scene.social.boundary_size)) : 0});
+  neighbours.count_cap = std::max(
+      {1, neighbours.neighbours, boundary_used ? int(std::ceil(scene.social.boundary_size)) : 0});
   flock.enableNeighbourSearch(neighbours);
   flock.setThreads(threads);
   if (scene.simulation.model == "reynolds") {
@@ -72,7 +130,13 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
   } else {
     inst->perception_ =
         std::make_unique<Flock2Perception>(scene.social, box, scene.altitudeLimits());
-    flock.setDemandSource(inst->perception_.get());
+    inst->chain_ = std::make_unique<DemandChain>(inst->perception_.get());
+    if (!scene.obstacles.empty()) {
+      inst->avoidance_ =
+          std::make_unique<ObstacleAvoidance>(*inst->obstacles_, scene.avoidanceParams());
+      inst->chain_->add(inst->avoidance_.get());
+    }
+    flock.setDemandSource(inst->chain_.get());
     flock.setSteering(scene.simulation.steering == "kinematic" ? Steering::kKinematic
                                                                : Steering::kTorque);
   }
@@ -92,10 +156,34 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
         offset = Vec3(uniform(rng, -0.5, 0.5) * f.size.x(), uniform(rng, -0.5, 0.5) * f.size.y(),
                       uniform(rng, -0.5, 0.5) * f.size.z());
       }
-      const double heading =
-          (f.heading + uniform(rng, -0.5, 0.5) * f.heading_spread) * kRad;
+      const double heading = (f.heading + uniform(rng, -0.5, 0.5) * f.heading_spread) * kRad;
       const Vec3 velocity = f.speed * Vec3(std::cos(heading), 0.0, std::sin(heading));
       flock.addBird({box.wrapped(f.center + offset), velocity});
+    }
+  }
+
+  // Predators: a flock of their own, flown by the hunter (and avoiding obstacles too); the prey
+  // flies away from them. The prey flock was constructed first, so its hook runs first.
+  if (!scene.predators.empty()) {
+    inst->predators_ = std::make_unique<Flock>(world, scene.predatorFlightParams(), w.wind);
+    Flock& predators = *inst->predators_;
+    predators.setPeriodicBox(box);
+    inst->hunter_ = std::make_unique<Hunter>(flock, scene.hunt, box);
+    inst->predator_chain_ = std::make_unique<DemandChain>(inst->hunter_.get());
+    if (!scene.obstacles.empty()) {
+      inst->predator_avoidance_ =
+          std::make_unique<ObstacleAvoidance>(*inst->obstacles_, scene.avoidanceParams());
+      inst->predator_chain_->add(inst->predator_avoidance_.get());
+    }
+    predators.setDemandSource(inst->predator_chain_.get());
+    for (const PredatorSpawn& p : scene.predators) {
+      const double heading = p.heading * kRadPerDeg;
+      predators.addBird(
+          {box.wrapped(p.position), p.speed * Vec3(std::cos(heading), 0.0, std::sin(heading))});
+    }
+    if (inst->chain_) {
+      inst->escape_ = std::make_unique<PredatorEscape>(predators, scene.escapeParams(), box);
+      inst->chain_->add(inst->escape_.get());
     }
   }
   return inst;

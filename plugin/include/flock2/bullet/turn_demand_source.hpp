@@ -12,11 +12,11 @@ namespace flock2 {
 
 /// What a demand source may read in one substep.
 struct SubstepView {
-  const FlockSnapshot& snapshot;        ///< bird states at the start of the substep
-  const Neighbourhood* neighbours;      ///< this substep's neighbours; null without a search
-  double time;                          ///< simulated time at the start of the substep [s]
-  double dt;                            ///< substep length [s]
-  int threads;                          ///< threads the source may use for its own loops
+  const FlockSnapshot& snapshot;    ///< bird states at the start of the substep
+  const Neighbourhood* neighbours;  ///< this substep's neighbours; null without a search
+  double time;                      ///< simulated time at the start of the substep [s]
+  double dt;                        ///< substep length [s]
+  int threads;                      ///< threads the source may use for its own loops
 };
 
 /// Computes every bird's turn demand for one substep.
@@ -27,7 +27,8 @@ struct SubstepView {
 /// computes any force. The implementation must write demands[i] for every bird
 /// i < view.snapshot.size() from the view alone (synchronous update: the result must not
 /// depend on bird order or thread count), may keep its own per-bird telemetry, and must not
-/// call into Bullet or change the flock.
+/// change the flock or the world. Its only Bullet calls may be read-only queries that are safe
+/// on many threads (ObstacleField::castRay: btCollisionWorld::rayTestSingle per obstacle).
 class TurnDemandSource {
  public:
   virtual ~TurnDemandSource() = default;

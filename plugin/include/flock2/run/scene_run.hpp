@@ -38,7 +38,7 @@ struct RunOptions {
 
 /// What a finished run measured.
 struct RunResult {
-  long steps = 0;          ///< steps flown (fewer than planned if interrupted)
+  long steps = 0;            ///< steps flown (fewer than planned if interrupted)
   bool interrupted = false;  ///< stopped early by RunOptions::stop
   double wall_seconds = 0;
   double step_seconds = 0;  ///< wall time inside stepSimulation() [s], flock stages included
@@ -47,12 +47,16 @@ struct RunResult {
   PowerTerms energy;        ///< flock means over [settle_time, duration] (output.energy)
   long energy_samples = 0;  ///< steps in the energy window
   // Frequency analysis (output.spectrum), over frames from settle_time on.
-  int spectral_events = 0;      ///< peaks of SE(t) above output.event_threshold
-  double event_energy = 0;      ///< mean SE at those peaks [(rad/s^2)^2]
-  double low_band_energy = 0;   ///< mean low-band power per frame
-  double high_band_energy = 0;  ///< mean high-band power per frame
-  double analysis_seconds = 0;  ///< wall time spent in the frequency analysis [s]
+  int spectral_events = 0;                      ///< peaks of SE(t) above output.event_threshold
+  double event_energy = 0;                      ///< mean SE at those peaks [(rad/s^2)^2]
+  double low_band_energy = 0;                   ///< mean low-band power per frame
+  double high_band_energy = 0;                  ///< mean high-band power per frame
+  double analysis_seconds = 0;                  ///< wall time spent in the frequency analysis [s]
   double trend_slope = 0, trend_intercept = 0;  ///< the events' trend line of SE(t)
+  long obstacle_collisions = 0;                 ///< new bird-obstacle contacts over the run
+  long ground_collisions = 0;                   ///< new bird-ground contacts over the run
+  long catches = 0;                             ///< predator catches over the run
+  long strikes = 0;                             ///< predator strikes begun over the run
 };
 
 /// A run stopped by a non-finite value; the outputs written up to that step are complete CSV.
@@ -64,13 +68,25 @@ class NonFiniteError : public std::runtime_error {
 /// The columns of summary.csv (one row per run, written last), in order.
 const std::vector<std::string>& summaryColumns();
 
-/// The columns of series.csv, in order.
+/// The columns of series.csv for any scene, in order.
 const std::vector<std::string>& seriesColumns();
+
+/// The columns series.csv adds for a scene's obstacles and predators, in order:
+/// with [[obstacle]] entries: obstacle_collisions and ground_collisions (new bird contacts so
+/// far, ContactCounter), touching_obstacles (birds in contact now), closest_obstacle_m (the
+/// nearest bird's distance to an obstacle surface, up to [avoidance] look_ahead, which means
+/// "none closer"), seeing_obstacle_fraction (birds whose rays hit an obstacle); with
+/// [[predator]] entries: predator_distance_m (the nearest predator-to-bird distance), catches
+/// and strikes (so far), predators_chasing (in chase or strike now), reacting_fraction (birds
+/// reacting to a predator).
+std::vector<std::string> worldSeriesColumns(const Scene& scene);
 
 /// Runs `scene` in a world of its own (dbvt broadphase, sequential solver) at dt for its
 /// duration, one substep per step, writing into options.out_dir:
 /// - scene.toml: the resolved scene (every default filled, seed, program version);
-/// - series.csv: seriesColumns() every output.series_interval, from t = 0;
+/// - series.csv: seriesColumns() and worldSeriesColumns() every output.series_interval, from t = 0;
+/// - predators.csv (with predators): each predator's position, speed and state at every series
+///   row; catches.csv: one row per catch (time, predator, bird);
 /// - final_state.csv: every bird at the end (if output.final_state);
 /// - trajectory.csv: every bird every output.trajectory_every steps (if > 0);
 /// - energy.csv, energy_birds.csv: the flock means and each bird's means of the power terms

@@ -14,16 +14,19 @@
 #include "flock2/social/flock2_perception.hpp"
 #include "flock2/social/reynolds_perception.hpp"
 #include "flock2/social/social_params.hpp"
+#include "flock2/world/hunter.hpp"
+#include "flock2/world/obstacle_avoidance.hpp"
+#include "flock2/world/predator_escape.hpp"
 
 namespace flock2 {
 
 /// [simulation]: time stepping and the random seed.
 struct SimulationSettings {
-  double dt = 0.005;          ///< substep [s], Appendix A (5 ms)
-  double duration = 60.0;     ///< simulated time [s]
-  double settle_time = 5.0;   ///< time before measurements count [s], Appendix A
-  std::uint64_t seed = 1;     ///< random seed of the spawns
-  std::string model = "flock2";     ///< "flock2" or "reynolds" (the baseline, DESIGN.md 4.5)
+  double dt = 0.005;             ///< substep [s], Appendix A (5 ms)
+  double duration = 60.0;        ///< simulated time [s]
+  double settle_time = 5.0;      ///< time before measurements count [s], Appendix A
+  std::uint64_t seed = 1;        ///< random seed of the spawns
+  std::string model = "flock2";  ///< "flock2" or "reynolds" (the baseline, DESIGN.md 4.5)
   /// Flock2 only: "torque" (this project's model, the default) or "kinematic" (the comparison
   /// mode of DESIGN.md 4.4: the velocity is rotated directly, as in the author's program).
   std::string steering = "torque";
@@ -41,25 +44,49 @@ struct WorldSettings {
 
 /// One [[flock]] entry: where a group of birds starts and how it flies off.
 struct FlockSpawn {
-  std::int64_t count = 1000;      ///< birds
-  std::string shape = "ball";     ///< "ball" (uniform in a sphere) or "box" (uniform in a box)
-  Vec3 center{0.0, 75.0, 0.0};    ///< [m]
-  double radius = 30.0;           ///< ball radius [m]
-  Vec3 size{60.0, 30.0, 60.0};    ///< box edge lengths [m]
-  double speed = 10.0;            ///< initial speed [m/s], v_init Appendix A; velocity level
-  double heading = 0.0;           ///< mean initial heading [deg], 0 = +x, 90 = +z
-  double heading_spread = 0.0;    ///< headings uniform in heading +- spread/2 [deg]
+  std::int64_t count = 1000;    ///< birds
+  std::string shape = "ball";   ///< "ball" (uniform in a sphere) or "box" (uniform in a box)
+  Vec3 center{0.0, 75.0, 0.0};  ///< [m]
+  double radius = 30.0;         ///< ball radius [m]
+  Vec3 size{60.0, 30.0, 60.0};  ///< box edge lengths [m]
+  double speed = 10.0;          ///< initial speed [m/s], v_init Appendix A; velocity level
+  double heading = 0.0;         ///< mean initial heading [deg], 0 = +x, 90 = +z
+  double heading_spread = 0.0;  ///< headings uniform in heading +- spread/2 [deg]
+};
+
+/// One [[obstacle]] entry: a static primitive or mesh. Primitives are centred on `position`;
+/// cylinders and capsules stand along y before `rotation`.
+struct ObstacleSpec {
+  std::string shape = "box";  ///< "box", "sphere", "cylinder", "capsule" or "mesh"
+  /// Mesh file (any format assimp reads). Relative paths are taken from the scene file's folder
+  /// and stored absolute, so a resolved scene runs from anywhere.
+  std::string mesh;
+  bool convex = false;           ///< mesh: collide with its convex hull instead of its triangles
+  Vec3 size{10.0, 10.0, 10.0};   ///< box edge lengths [m]
+  double radius = 3.0;           ///< sphere, cylinder, capsule radius [m]
+  double height = 30.0;          ///< cylinder, capsule total height [m]
+  Vec3 position = Vec3::Zero();  ///< [m]: primitive centre, or where the mesh origin goes
+  Vec3 rotation = Vec3::Zero();  ///< [deg] about x, then y, then z (world axes)
+  Vec3 scale{1.0, 1.0, 1.0};     ///< mesh scale per axis, applied before rotation
+};
+
+/// One [[predator]] entry: where a predator starts. Its flight is [predator_flight], its
+/// behaviour [hunt].
+struct PredatorSpawn {
+  Vec3 position{0.0, 110.0, -60.0};  ///< [m]
+  double heading = 0.0;              ///< [deg], 0 = +x, 90 = +z
+  double speed = 15.0;               ///< [m/s]
 };
 
 /// [output]: what a run records.
 struct OutputSettings {
-  double series_interval = 0.1;    ///< time-series row interval [s]
-  bool final_state = true;         ///< write every bird's final state
-  bool energy = false;             ///< write the energy analysis over [settle_time, duration]
-  bool spectrum = false;           ///< run the frequency analysis (paper section 3.2)
+  double series_interval = 0.1;        ///< time-series row interval [s]
+  bool final_state = true;             ///< write every bird's final state
+  bool energy = false;                 ///< write the energy analysis over [settle_time, duration]
+  bool spectrum = false;               ///< run the frequency analysis (paper section 3.2)
   std::int64_t spectrum_window = 512;  ///< STFT window N [samples], Appendix A
-  std::int64_t spectrum_hop = 8;   ///< samples between transforms (see SpectrumParams::hop)
-  double event_threshold = 0.01;   ///< spectral events: SE this far above its trend (1 %, Fig. 8)
+  std::int64_t spectrum_hop = 8;       ///< samples between transforms (see SpectrumParams::hop)
+  double event_threshold = 0.01;  ///< spectral events: SE this far above its trend (1 %, Fig. 8)
   std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
   /// Birds this close [m] are linked into one cluster. Ours: 5 m, half the visual radius R and
   /// about twice the 2-3 m nearest-neighbour spacing these flocks settle at.
@@ -70,23 +97,40 @@ struct OutputSettings {
 
 /// A whole scene. Angles in degrees, as in the file.
 struct Scene {
-  std::string source;              ///< the file it came from (for messages), or "" if built
+  std::string source;  ///< the file it came from (for messages), or "" if built
   SimulationSettings simulation;
   WorldSettings world;
-  FlightParams flight;             ///< stall_angle unused here: see stall_angle_deg
-  double stall_angle_deg = 15.0;   ///< [flight] stall_angle [deg]
+  FlightParams flight;            ///< stall_angle unused here: see stall_angle_deg
+  double stall_angle_deg = 15.0;  ///< [flight] stall_angle [deg]
   SocialParams social;
   ReynoldsParams reynolds;         ///< [reynolds], used when model = "reynolds"
   std::int64_t neighbours = 7;     ///< [social] neighbors, N_topo, Appendix A
   double field_of_view_deg = 290;  ///< [social] fov, full cone [deg], Appendix A
   double radius = 10.0;            ///< [social] radius R [m], section 3
   std::vector<FlockSpawn> flocks;
+  std::vector<ObstacleSpec> obstacles;  ///< [[obstacle]]
+  /// [avoidance]: obstacle avoidance of birds and predators (angles as radians here; the file's
+  /// ray_angle is in degrees, kept in avoidance_ray_angle_deg).
+  ObstacleAvoidanceParams avoidance;
+  double avoidance_ray_angle_deg = 25.0;
+  std::vector<PredatorSpawn> predators;                 ///< [[predator]]
+  FlightParams predator_flight = falconFlightParams();  ///< [predator_flight]
+  double predator_stall_angle_deg = 15.0;               ///< [predator_flight] stall_angle [deg]
+  HuntParams hunt;                                      ///< [hunt]
+  /// [escape]: prey reaction (field_of_view here in radians; the file's fov in degrees below).
+  PredatorEscapeParams escape;
+  double escape_fov_deg = 360.0;
   OutputSettings output;
 
   /// Total birds over all [[flock]] entries.
   std::int64_t birdCount() const;
   /// Runtime parameter sets, converted once (degrees -> radians).
   FlightParams flightParams() const;
+  /// The predators' flight parameters (degrees -> radians).
+  FlightParams predatorFlightParams() const;
+  /// Obstacle avoidance and escape parameters (degrees -> radians).
+  ObstacleAvoidanceParams avoidanceParams() const;
+  PredatorEscapeParams escapeParams() const;
   NeighbourParams neighbourParams() const;
   PeriodicBox periodicBox() const;
   AltitudeLimits altitudeLimits() const;

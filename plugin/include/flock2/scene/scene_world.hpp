@@ -4,10 +4,15 @@
 #include <filesystem>
 #include <memory>
 
+#include "flock2/bullet/demand_chain.hpp"
 #include "flock2/bullet/flock.hpp"
 #include "flock2/scene/scene.hpp"
 #include "flock2/social/flock2_perception.hpp"
 #include "flock2/social/reynolds_perception.hpp"
+#include "flock2/world/hunter.hpp"
+#include "flock2/world/obstacle_avoidance.hpp"
+#include "flock2/world/obstacle_field.hpp"
+#include "flock2/world/predator_escape.hpp"
 
 class btDiscreteDynamicsWorld;
 class btRigidBody;
@@ -32,7 +37,17 @@ class SceneInstance {
     return perception_ ? perception_->boundaryActive() : std::span<const std::uint8_t>{};
   }
   /// The ground body, or null when the scene has none.
-  const btRigidBody* ground() const { return ground_.get(); }
+  const btCollisionObject* ground() const;
+  /// The ground and the [[obstacle]] entries (ground first when present).
+  const ObstacleField& obstacles() const { return *obstacles_; }
+  /// The birds' obstacle avoidance (null without [[obstacle]] entries).
+  const ObstacleAvoidance* avoidance() const { return avoidance_.get(); }
+  /// The [[predator]] entries as one flock of their own (null without predators), their
+  /// hunting behaviour and the prey's escape term.
+  const Flock* predators() const { return predators_.get(); }
+  Flock* predators() { return predators_.get(); }
+  const Hunter* hunter() const { return hunter_.get(); }
+  const PredatorEscape* escape() const { return escape_.get(); }
   const Scene& scene() const { return scene_; }
 
  private:
@@ -42,16 +57,24 @@ class SceneInstance {
 
   btDiscreteDynamicsWorld& world_;
   Scene scene_;
-  std::unique_ptr<btCollisionShape> ground_shape_;
-  std::unique_ptr<btRigidBody> ground_;
-  std::unique_ptr<Flock2Perception> perception_;  // declared before the flock that uses them
+  std::unique_ptr<ObstacleField> obstacles_;
+  bool has_ground_ = false;
+  // Demand sources and terms, declared before the flocks that use them.
+  std::unique_ptr<Flock2Perception> perception_;
   std::unique_ptr<ReynoldsPerception> reynolds_;
-  std::unique_ptr<Flock> flock_;
+  std::unique_ptr<ObstacleAvoidance> avoidance_, predator_avoidance_;
+  std::unique_ptr<PredatorEscape> escape_;
+  std::unique_ptr<Hunter> hunter_;
+  std::unique_ptr<DemandChain> chain_, predator_chain_;
+  std::unique_ptr<Flock> flock_;  // constructed first, so its hook runs first each substep
+  std::unique_ptr<Flock> predators_;
 };
 
-/// Adds the scene's ground (a finite static box under the bounds, never an infinite plane) and
-/// its birds (spawned from the scene's seed) to `world`, wires the Flock2 perception, the
-/// neighbour search and the wrap-around, and returns handles to what it added. Birds fly from
+/// Adds the scene's ground (a finite static box under the bounds, never an infinite plane), its
+/// obstacles (meshes read with assimp), its birds (spawned from the scene's seed) and its
+/// predators to `world`; wires the Flock2 perception with obstacle avoidance and predator
+/// escape, the hunting behaviour, the neighbour search and the wrap-around; and returns handles
+/// to what it added. Throws MeshError for a mesh file that cannot be read. Birds fly from
 /// the next stepSimulation() on, one flock substep per Bullet substep; step the world at the
 /// scene's dt. `threads` is the flock's thread count. Throws std::invalid_argument for a scene
 /// that cannot be built (loadScene has already checked files it read).

@@ -1,0 +1,53 @@
+#pragma once
+// Prey reaction to predators: a perception term of the paper's form, away from a predator.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "flock2/bullet/demand_chain.hpp"
+#include "flock2/neighbours/periodic_box.hpp"
+
+namespace flock2 {
+
+class Flock;
+
+/// Parameters of the escape term. Ours: the paper names predators as future work (section 5).
+struct PredatorEscapeParams {
+  /// Detection radius D [m]: a bird reacts to a predator closer than this. Ours: 30 m, three
+  /// times the visual radius R of the social terms (a falcon is larger and looked out for).
+  double detection_radius = 30.0;
+  /// Full cone in which a bird sees a predator [rad]. Ours: 360 degrees, because escape in
+  /// starlings is also triggered by neighbours' reactions and by sound; set 290 degrees to use
+  /// the social field of view (Appendix A).
+  double field_of_view = 2.0 * 3.141592653589793;
+  /// k_escape (dimensionless): the demand is k (1 - d/D) times the yaw and pitch [rad] of the
+  /// direction away from the nearest predator in view.
+  double strength = 1.0;
+};
+
+/// Adds, for each bird with a predator in view within D, k (1 - d/D) times the yaw and pitch
+/// of the direction away from the nearest such predator (periodic displacement). Reads the
+/// predators' positions from their flock's snapshot of the same substep (the prey flock's hook
+/// runs first when it was constructed first, so it sees them one substep old: 5 ms).
+class PredatorEscape final : public TurnDemandTerm {
+ public:
+  /// `predators` (not owned) must outlive the term. Throws std::invalid_argument for D <= 0,
+  /// strength < 0 or a field of view outside [0, 360] degrees.
+  PredatorEscape(const Flock& predators, const PredatorEscapeParams& params,
+                 const PeriodicBox& box);
+
+  void addDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
+
+  /// 1 for each bird that reacted to a predator in the last substep, else 0.
+  std::span<const std::uint8_t> reacting() const { return reacting_; }
+  const PredatorEscapeParams& params() const { return params_; }
+
+ private:
+  const Flock& predators_;
+  PredatorEscapeParams params_;
+  PeriodicBox box_;
+  std::vector<std::uint8_t> reacting_;
+};
+
+}  // namespace flock2

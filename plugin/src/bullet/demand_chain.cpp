@@ -1,0 +1,16 @@
+#include "flock2/bullet/demand_chain.hpp"
+
+#include <algorithm>
+
+namespace flock2 {
+
+void DemandChain::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
+  if (base_) {
+    base_->computeDemands(view, demands);
+  } else {
+    std::fill(demands.begin(), demands.end(), TurnDemand{});
+  }
+  for (TurnDemandTerm* term : terms_) term->addDemands(view, demands);
+}
+
+}  // namespace flock2
