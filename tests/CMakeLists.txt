@@ -19,6 +19,8 @@ add_executable(flock2_tests
   world/triangle_mesh_test.cpp
   world/obstacle_field_test.cpp
   world/hunter_test.cpp
+  fuzz/fuzz_regressions_test.cpp
+  fuzz/fuzz_checks.cpp
 )
 target_link_libraries(flock2_tests PRIVATE flock2::flock2 GTest::gtest_main)
 target_include_directories(flock2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

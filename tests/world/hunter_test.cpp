@@ -42,7 +42,7 @@ std::pair<double, bool> fleeFromBehind(double strength) {
   Flock predators(w.world, falconFlightParams());
   PredatorEscapeParams params;
   params.strength = strength;
-  PredatorEscape escape(predators, params, PeriodicBox{});
+  PredatorEscape escape(&predators, params, PeriodicBox{});
   DemandChain chain(nullptr);
   chain.add(&escape);
   prey.setDemandSource(&chain);
@@ -66,6 +66,27 @@ TEST(PredatorEscape, ABirdWithAPredatorBehindItTurnsAway) {
   EXPECT_TRUE(reacted);
   EXPECT_GT(vz, 2.0);              // turned right, away from the predator on its left
   EXPECT_NEAR(vz_off, 0.0, 1e-3);  // the same bird without the term flies straight on
+}
+
+TEST(PredatorEscape, BirdsFleeFromACallersOwnBody) {
+  testing::TestWorld w;
+  // The caller's "drone": a kinematic sphere of their own, 8 m behind and 3 m left of the bird.
+  btSphereShape shape(0.3f);
+  btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, &shape);
+  info.m_startWorldTransform.setOrigin(btVector3(-8, 50, -3));
+  btRigidBody drone(info);
+  drone.setCollisionFlags(drone.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  w.world.addRigidBody(&drone);
+  Flock prey(w.world, FlightParams{});
+  PredatorEscape escape(nullptr, PredatorEscapeParams{}, PeriodicBox{});
+  escape.addThreat(drone);
+  DemandChain chain(nullptr);
+  chain.add(&escape);
+  prey.setDemandSource(&chain);
+  prey.addBird({Vec3(0, 50, 0), Vec3(10, 0, 0)});
+  for (int i = 0; i < 300; ++i) w.world.stepSimulation(btScalar(kDt), 1, btScalar(kDt));
+  EXPECT_GT(velocity(prey, 0).z(), 2.0);  // turned right, away from the drone on its left
+  w.world.removeRigidBody(&drone);
 }
 
 TEST(Hunter, APredatorClosesOnALoneBirdAndCatchesIt) {

@@ -62,8 +62,9 @@ TEST(TriangleMesh, MissingFolderFifoEmptyAndUnsupportedFilesAreNamedErrors) {
   const fs::path empty = write("empty.obj", "");
   EXPECT_EQ(errorOf(empty), empty.string() + ": the file is empty");
   const fs::path unsupported = write("mesh.xyz", "v 0 0 0\n");
-  EXPECT_NE(errorOf(unsupported).find(unsupported.string() + ": unsupported mesh format '.xyz'"),
-            std::string::npos);
+  EXPECT_EQ(errorOf(unsupported), unsupported.string() +
+                                      ": unsupported mesh format '.xyz' (use "
+                                      "OBJ, glTF/GLB, STL, PLY or FBX)");
 }
 
 TEST(TriangleMesh, MalformedAndTriangleFreeFilesAreNamedErrors) {

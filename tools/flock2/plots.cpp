@@ -50,7 +50,7 @@ bool plotWorld(const std::filesystem::path& dir, const std::string& title, bool 
                bool predators, const std::function<int(const std::string&)>& column) {
   const std::string d = dir.string(), series = "'" + d + "/series.csv' every ::1 using 1:";
   std::ostringstream gp;
-  const int panels = int(obstacles) + int(predators);
+  const int panels = int(obstacles) + 2 * int(predators);
   gp << "set datafile separator ','\nset terminal pngcairo size 1100," << 380 * panels
      << " font ',11'\nset output '" << d << "/world.png'\nset multiplot layout " << panels
      << ",1 title '" << title << "'\nset grid\nset key top left\nset xlabel 'time [s]'\n";
@@ -71,7 +71,15 @@ bool plotWorld(const std::filesystem::path& dir, const std::string& title, bool 
        << column("reacting_fraction")
        << " axes x1y2 with lines lw 2 lc rgb '#ff7f0e' title 'birds reacting', \\\n     " << series
        << "($" << column("catches")
-       << "/10) axes x1y2 with steps lw 2 lc rgb '#d62728' title 'catches / 10'\n";
+       << "/10) axes x1y2 with steps lw 2 lc rgb '#d62728' title 'catches / 10'\n"
+       << "unset y2tics\nunset y2label\nset ytics mirror\n"
+       << "set title 'turning by distance from the nearest predator (D = detection radius)'\n"
+       << "set ylabel '|angular acceleration| [rad/s^2]'\nset logscale y\n"
+       << "plot " << series << column("alpha_near_radps2")
+       << " with lines lw 2 lc rgb '#d62728' title 'within D', \\\n     " << series
+       << column("alpha_mid_radps2") << " with lines lc rgb '#ff7f0e' title 'D to 2D', \\\n     "
+       << series << column("alpha_far_radps2") << " with lines lc rgb '#1f77b4' title 'beyond 2D'\n"
+       << "unset logscale y\n";
   }
   gp << "unset multiplot\n";
   return runGnuplot(dir / "world.gp", gp.str());

@@ -92,12 +92,14 @@ FlockMetrics FlockMeter::measure(const FlockSnapshot& s, std::span<const std::ui
   // Speed, polarization, heights, boundary fraction.
   Vec3 heading_sum = Vec3::Zero();
   m.min_height = std::numeric_limits<double>::infinity();
+  m.max_height = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const double v = s.velocity[i].norm();
     m.mean_speed += v;
     if (v > 0) heading_sum += s.velocity[i] / v;
     m.mean_height += s.position[i].y();
     m.min_height = std::min(m.min_height, s.position[i].y());
+    m.max_height = std::max(m.max_height, s.position[i].y());
     if (!boundary.empty()) m.boundary_fraction += boundary[i];
   }
   m.mean_speed /= double(n);

@@ -24,7 +24,8 @@ const std::vector<std::string>& seriesColumns() {
       "time_s",          "mean_speed_mps",     "polarization",   "largest_cluster_fraction",
       "subflocks",       "mean_nn_distance_m", "close_fraction", "isolated_fraction",
       "extent1_m",       "extent2_m",          "extent3_m",      "extent_ratio_21",
-      "extent_ratio_31", "boundary_fraction",  "mean_height_m",  "min_height_m"};
+      "extent_ratio_31", "boundary_fraction",  "mean_height_m",  "min_height_m",
+      "max_height_m"};
   return columns;
 }
 
@@ -61,7 +62,8 @@ std::vector<std::string> worldSeriesColumns(const Scene& scene) {
   }
   if (!scene.predators.empty()) {
     columns.insert(columns.end(), {"predator_distance_m", "catches", "strikes", "predators_chasing",
-                                   "reacting_fraction"});
+                                   "reacting_fraction", "alpha_near_radps2", "alpha_mid_radps2",
+                                   "alpha_far_radps2"});
   }
   return columns;
 }
@@ -161,7 +163,8 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
         step * dt,           m.mean_speed,        m.polarization,   m.largest_cluster_fraction,
         double(m.subflocks), m.mean_nn_distance,  m.close_fraction, m.isolated_fraction,
         m.extent[0],         m.extent[1],         m.extent[2],      m.ratio21(),
-        m.ratio31(),         m.boundary_fraction, m.mean_height,    m.min_height};
+        m.ratio31(),         m.boundary_fraction, m.mean_height,    m.min_height,
+        m.max_height};
     std::size_t c = std::copy(std::begin(base), std::end(base), row.begin()) - row.begin();
     const double n = double(std::max<std::size_t>(1, state.size()));
     if (contacts) {
@@ -201,8 +204,25 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
       if (perceived) {
         for (std::uint8_t r : instance->escape()->reacting()) reacting += r;
       }
-      for (double v : {nearest, double(hunter->catches().size()), double(hunter->strikes()),
-                       double(chasing), double(reacting) / n}) {
+      // Turning by distance from the nearest predator: within D, D-2D, beyond 2D. A wave that
+      // spreads shows as turning that rises in the outer bands after it rises near a strike.
+      const double D = scene.escape.detection_radius;
+      double alpha[3] = {0, 0, 0};
+      long count[3] = {0, 0, 0};
+      for (std::size_t i = 0; perceived && i < state.size(); ++i) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Vec3& p : predator_state.position) {
+          d = std::min(d, scene.periodicBox().displacement(state.position[i], p).norm());
+        }
+        const int band = d < D ? 0 : d < 2 * D ? 1 : 2;
+        alpha[band] += flock.telemetry(i).angular_acceleration.norm();
+        ++count[band];
+      }
+      for (double v :
+           {nearest, double(hunter->catches().size()), double(hunter->strikes()), double(chasing),
+            double(reacting) / n, count[0] ? alpha[0] / double(count[0]) : 0.0,
+            count[1] ? alpha[1] / double(count[1]) : 0.0,
+            count[2] ? alpha[2] / double(count[2]) : 0.0}) {
         row[c++] = v;
       }
       const auto caught = hunter->catches();

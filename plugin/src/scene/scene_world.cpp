@@ -29,8 +29,7 @@ constexpr double kGroundOverhang = 20.0;
 
 }  // namespace
 
-SceneInstance::SceneInstance(btDiscreteDynamicsWorld& world, const Scene& scene)
-    : world_(world), scene_(scene) {}
+SceneInstance::SceneInstance(const Scene& scene) : scene_(scene) {}
 
 SceneInstance::~SceneInstance() {
   predators_.reset();
@@ -92,7 +91,7 @@ void addObstacles(ObstacleField& field, const Scene& scene) {
 
 std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, const Scene& scene,
                                                int threads) {
-  std::unique_ptr<SceneInstance> inst(new SceneInstance(world, scene));
+  std::unique_ptr<SceneInstance> inst(new SceneInstance(scene));
   const WorldSettings& w = scene.world;
   inst->obstacles_ = std::make_unique<ObstacleField>(world);
   if (w.ground) {  // the altitude band keeps birds off it, so rays do not look for it
@@ -182,7 +181,7 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
           {box.wrapped(p.position), p.speed * Vec3(std::cos(heading), 0.0, std::sin(heading))});
     }
     if (inst->chain_) {
-      inst->escape_ = std::make_unique<PredatorEscape>(predators, scene.escapeParams(), box);
+      inst->escape_ = std::make_unique<PredatorEscape>(&predators, scene.escapeParams(), box);
       inst->chain_->add(inst->escape_.get());
     }
   }

@@ -1,6 +1,9 @@
 #include "flock2/world/predator_escape.hpp"
 
+#include <btBulletCollisionCommon.h>
+
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "flock2/bullet/flock.hpp"
@@ -8,25 +11,41 @@
 
 namespace flock2 {
 
-PredatorEscape::PredatorEscape(const Flock& predators, const PredatorEscapeParams& p,
+PredatorEscape::PredatorEscape(const Flock* predators, const PredatorEscapeParams& p,
                                const PeriodicBox& box)
     : predators_(predators), params_(p), box_(box) {
   if (!(p.detection_radius > 0))
     throw std::invalid_argument("escape detection_radius must be > 0 m");
   if (!(p.strength >= 0)) throw std::invalid_argument("escape strength must be >= 0");
-  if (!(p.field_of_view >= 0 && p.field_of_view <= 2 * 3.141592653589793 + 1e-12)) {
+  if (!(p.field_of_view >= 0 && p.field_of_view <= 2 * std::numbers::pi + 1e-12)) {
     throw std::invalid_argument("escape fov must be in [0, 360] degrees");
   }
+  positions_.reserve(predators_ ? predators_->size() : 0);
+}
+
+void PredatorEscape::addThreat(const btCollisionObject& body) {
+  threats_.push_back(&body);
+  positions_.reserve(threats_.size() + (predators_ ? predators_->size() : 0));
 }
 
 void PredatorEscape::addDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   const FlockSnapshot& s = view.snapshot;
-  const FlockSnapshot& hunters = predators_.snapshot();
   const std::int64_t n = std::int64_t(s.size());
   if (reacting_.size() != s.size()) reacting_.assign(s.size(), 0);  // set-up
+  // Every predator's position this substep (capacity reserved at set-up, unless predators were
+  // added to their flock later).
+  positions_.clear();
+  if (predators_) {
+    const FlockSnapshot& hunters = predators_->snapshot();
+    positions_.insert(positions_.end(), hunters.position.begin(), hunters.position.end());
+  }
+  for (const btCollisionObject* body : threats_) {
+    const btVector3& o = body->getWorldTransform().getOrigin();
+    positions_.emplace_back(o.x(), o.y(), o.z());
+  }
   const double D = params_.detection_radius;
   const double cos_half = std::cos(0.5 * params_.field_of_view);
-  const bool all_round = params_.field_of_view >= 2 * 3.141592653589793 - 1e-9;
+  const bool all_round = params_.field_of_view >= 2 * std::numbers::pi - 1e-9;
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -34,8 +53,8 @@ void PredatorEscape::addDemands(const SubstepView& view, std::span<TurnDemand> d
     const Vec3 forward = BodyFrame::of(s.orientation[i]).forward;
     double nearest = D;
     Vec3 away = Vec3::Zero();
-    for (std::size_t k = 0; k < hunters.size(); ++k) {
-      const Vec3 to_predator = box_.displacement(s.position[i], hunters.position[k]);
+    for (const Vec3& predator : positions_) {
+      const Vec3 to_predator = box_.displacement(s.position[i], predator);
       const double d = to_predator.norm();
       if (!(d < nearest)) continue;
       if (!all_round && forward.dot(to_predator) < cos_half * d) continue;  // not in view

@@ -4,6 +4,8 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -73,10 +75,23 @@ TriangleMesh collect(const aiScene* scene, const std::string& name) {
   return mesh;
 }
 
+// The formats this project reads (issue 6): OBJ, glTF/GLB, STL, PLY, FBX. Others are refused,
+// which keeps the rest of assimp's importers out of reach of untrusted files.
+bool supportedFormat(std::string ext) {
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "obj" || ext == "gltf" || ext == "glb" || ext == "stl" || ext == "ply" ||
+         ext == "fbx";
+}
+
+std::string unsupported(const std::string& name, const std::string& ext) {
+  return name + ": unsupported mesh format '." + ext + "' (use OBJ, glTF/GLB, STL, PLY or FBX)";
+}
+
 }  // namespace
 
 TriangleMesh parseTriangleMesh(const void* data, std::size_t size, const std::string& format_hint,
                                const std::string& name) {
+  if (!supportedFormat(format_hint)) throw MeshError(unsupported(name, format_hint));
   if (size == 0) throw MeshError(name + ": the file is empty");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
@@ -92,17 +107,18 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(status))
     throw MeshError(name + ": is a folder, not a mesh file");
   if (!std::filesystem::is_regular_file(status)) throw MeshError(name + ": is not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshError(name + ": cannot be read (permissions?)");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::string ext = path.extension().string();
   if (!ext.empty()) ext.erase(0, 1);
+  if (!supportedFormat(ext)) throw MeshError(unsupported(name, ext));
+  if (!std::ifstream(path, std::ios::binary))
+    throw MeshError(name + ": cannot be read (permissions?)");
+  if (std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw MeshError(name + ": the file is empty");
+  // From the file itself, so a glTF's buffers and an OBJ's materials resolve beside it.
   Assimp::Importer importer;
-  if (!ext.empty() && !importer.IsExtensionSupported(ext)) {
-    throw MeshError(name + ": unsupported mesh format '." + ext +
-                    "' (assimp reads OBJ, glTF/GLB, STL, PLY, FBX, DAE, 3DS, ...)");
-  }
-  return parseTriangleMesh(bytes.data(), bytes.size(), ext, name);
+  const aiScene* scene = importer.ReadFile(path.string(), kImportFlags);
+  if (!scene) throw MeshError(name + ": " + importer.GetErrorString());
+  return collect(scene, name);
 }
 
 }  // namespace flock2

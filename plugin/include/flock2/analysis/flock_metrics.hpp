@@ -20,12 +20,12 @@ struct MetricsParams {
 
 /// One measurement of a flock. Distances and directions use the nearest periodic image.
 struct FlockMetrics {
-  double mean_speed = 0;       ///< [m/s]
-  double polarization = 0;     ///< |sum of unit velocities| / N, 1 = all parallel
+  double mean_speed = 0;                ///< [m/s]
+  double polarization = 0;              ///< |sum of unit velocities| / N, 1 = all parallel
   double largest_cluster_fraction = 0;  ///< birds in the largest cluster / N
-  int subflocks = 0;           ///< clusters of at least min_subflock birds
-  double mean_nn_distance = 0;  ///< mean nearest-neighbour distance of non-isolated birds [m]
-  double close_fraction = 0;    ///< birds whose nearest neighbour is under close_distance
+  int subflocks = 0;                    ///< clusters of at least min_subflock birds
+  double mean_nn_distance = 0;   ///< mean nearest-neighbour distance of non-isolated birds [m]
+  double close_fraction = 0;     ///< birds whose nearest neighbour is under close_distance
   double isolated_fraction = 0;  ///< birds with no other bird within search_radius
   /// Principal extents of the largest cluster [m], largest first: the axes 2 sqrt(5 lambda) of
   /// the uniform ellipsoid with the same second moments (lambda: covariance eigenvalues).
@@ -33,6 +33,7 @@ struct FlockMetrics {
   double boundary_fraction = 0;  ///< birds under the peripheral boundary term
   double mean_height = 0;        ///< [m]
   double min_height = 0;         ///< [m]
+  double max_height = 0;         ///< [m]
 
   double ratio21() const { return extent[0] > 0 ? extent[1] / extent[0] : 0; }
   double ratio31() const { return extent[0] > 0 ? extent[2] / extent[0] : 0; }
@@ -44,7 +45,8 @@ class FlockMeter {
   FlockMeter(const MetricsParams& params, const PeriodicBox& box);
 
   /// Measures `snapshot`. `boundary_active` has one flag per bird (may be empty).
-  FlockMetrics measure(const FlockSnapshot& snapshot, std::span<const std::uint8_t> boundary_active);
+  FlockMetrics measure(const FlockSnapshot& snapshot,
+                       std::span<const std::uint8_t> boundary_active);
 
   /// Nearest-neighbour distance of each bird in the last measure() [m] (inf if isolated).
   std::span<const double> nearestDistances() const { return nn_; }

@@ -78,7 +78,9 @@ const std::vector<std::string>& seriesColumns();
 /// "none closer"), seeing_obstacle_fraction (birds whose rays hit an obstacle); with
 /// [[predator]] entries: predator_distance_m (the nearest predator-to-bird distance), catches
 /// and strikes (so far), predators_chasing (in chase or strike now), reacting_fraction (birds
-/// reacting to a predator).
+/// reacting to a predator), and alpha_near/mid/far_radps2: the mean |angular acceleration| of
+/// the birds within D, between D and 2 D, and beyond 2 D of the nearest predator (D = [escape]
+/// detection_radius; 0 where a band is empty).
 std::vector<std::string> worldSeriesColumns(const Scene& scene);
 
 /// Runs `scene` in a world of its own (dbvt broadphase, sequential solver) at dt for its

@@ -53,9 +53,8 @@ class SceneInstance {
  private:
   friend std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld&, const Scene&,
                                                         int);
-  SceneInstance(btDiscreteDynamicsWorld& world, const Scene& scene);
+  explicit SceneInstance(const Scene& scene);
 
-  btDiscreteDynamicsWorld& world_;
   Scene scene_;
   std::unique_ptr<ObstacleField> obstacles_;
   bool has_ground_ = false;

@@ -8,6 +8,8 @@
 #include "flock2/bullet/demand_chain.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
 
+class btCollisionObject;
+
 namespace flock2 {
 
 class Flock;
@@ -27,15 +29,20 @@ struct PredatorEscapeParams {
 };
 
 /// Adds, for each bird with a predator in view within D, k (1 - d/D) times the yaw and pitch
-/// of the direction away from the nearest such predator (periodic displacement). Reads the
-/// predators' positions from their flock's snapshot of the same substep (the prey flock's hook
-/// runs first when it was constructed first, so it sees them one substep old: 5 ms).
+/// of the direction away from the nearest such predator (periodic displacement). Predators are
+/// the birds of a predator Flock (read from its snapshot: of the same substep when the prey flock
+/// was constructed first, else one substep old) and any bodies of the caller's own (a drone, a
+/// vehicle, a predator flown by other code), read from their world transforms each substep.
 class PredatorEscape final : public TurnDemandTerm {
  public:
-  /// `predators` (not owned) must outlive the term. Throws std::invalid_argument for D <= 0,
-  /// strength < 0 or a field of view outside [0, 360] degrees.
-  PredatorEscape(const Flock& predators, const PredatorEscapeParams& params,
+  /// `predators` (not owned, may be null) must outlive the term. Throws std::invalid_argument for
+  /// D <= 0, strength < 0 or a field of view outside [0, 360] degrees.
+  PredatorEscape(const Flock* predators, const PredatorEscapeParams& params,
                  const PeriodicBox& box);
+
+  /// Makes a caller's own body a threat the birds escape from (not owned; it must stay alive
+  /// while the term is used; it is only read). Set-up only.
+  void addThreat(const btCollisionObject& body);
 
   void addDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
 
@@ -44,7 +51,9 @@ class PredatorEscape final : public TurnDemandTerm {
   const PredatorEscapeParams& params() const { return params_; }
 
  private:
-  const Flock& predators_;
+  const Flock* predators_;
+  std::vector<const btCollisionObject*> threats_;
+  std::vector<Vec3> positions_;  // every predator's position this substep
   PredatorEscapeParams params_;
   PeriodicBox box_;
   std::vector<std::uint8_t> reacting_;
