@@ -28,6 +28,12 @@ add_library(flock2
   src/world/predator_escape.cpp
   src/world/hunter.cpp
   src/world/contact_counter.cpp
+  src/render/image.cpp
+  src/render/camera.cpp
+  src/render/offscreen_context.cpp
+  src/render/renderer.cpp
+  src/render/body_meshes.cpp
+  src/render/scene_renderer.cpp
 )
 add_library(flock2::flock2 ALIAS flock2)
 target_include_directories(flock2 PUBLIC
@@ -35,8 +41,11 @@ target_include_directories(flock2 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 assimp::assimp)
+  PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 assimp::assimp PkgConfig::OSMESA
+  PkgConfig::LIBPNG)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
+# Where the project's own meshes are (the default bird and predator meshes of [render]).
+target_compile_definitions(flock2 PRIVATE FLOCK2_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 install(TARGETS flock2 EXPORT flock2Targets

@@ -19,6 +19,7 @@ add_executable(flock2_tests
   world/triangle_mesh_test.cpp
   world/obstacle_field_test.cpp
   world/hunter_test.cpp
+  render/renderer_test.cpp
   fuzz/fuzz_regressions_test.cpp
   fuzz/fuzz_checks.cpp
 )
@@ -116,3 +117,13 @@ set_tests_properties(cli.sweep_resume PROPERTIES PASS_REGULAR_EXPRESSION "sweep 
 add_test(NAME cli.bench_smoke COMMAND flock2-cli bench --birds 200 --settle-steps 5 --steps 5
   --models flock2 reynolds --layouts sparse dense)
 set_tests_properties(cli.bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "reynolds +dense +200")
+
+# flock2 render: a still of a short run, and a bad size is a usage error naming the fix.
+add_test(NAME cli.render_still COMMAND flock2-cli render ${PROJECT_SOURCE_DIR}/scenes/quick.toml
+  --frame 0.5 --size 320x180 --set flock.0.count=200 --out ${CMAKE_CURRENT_BINARY_DIR}/render-still
+  --quiet)
+set_tests_properties(cli.render_still PROPERTIES PASS_REGULAR_EXPRESSION "still: .*still.png")
+add_test(NAME cli.render_bad_size COMMAND flock2-cli render ${PROJECT_SOURCE_DIR}/scenes/quick.toml
+  --size 99999x10)
+set_tests_properties(cli.render_bad_size PROPERTIES PASS_REGULAR_EXPRESSION
+  "render.width: \\[render\\] width: expected an integer in \\[16, 16384\\] pixels, got 99999")

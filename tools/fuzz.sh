@@ -40,5 +40,5 @@ done
 echo "fuzz: $harness for $seconds s; corpus $work/corpus; findings in $work/"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$PWD/tools/lsan-suppressions.txt" \
-  "./build-fuzz/tests/fuzz/${harness}_loader_fuzz" -max_total_time="$seconds" -timeout=10 \
+  "./build-fuzz/tests/fuzz/${harness}_loader_fuzz" -max_total_time="$seconds" -timeout=10 -max_len=8192 \
   -rss_limit_mb=4096 -artifact_prefix="$work/" -print_final_stats=1 "$@" "$work/corpus"

@@ -13,6 +13,9 @@ packages=(
   gnuplot-nox         # PNG figures (flock2 energy, spectra)
   libfftw3-dev        # FFTW3, the STFT of the frequency analysis
   libassimp-dev       # assimp, mesh files (OBJ, glTF, STL, PLY, FBX) for obstacles
+  libosmesa6-dev      # OSMesa: off-screen OpenGL 3.3 core on llvmpipe (flock2 render)
+  libpng-dev          # libpng: rendered frames as PNG
+  ffmpeg              # frames -> MP4 (flock2 render)
 )
 # Optional extras a tool asks for (tools/fuzz.sh: clang and its OpenMP runtime).
 read -r -a extra <<<"${FLOCK2_EXTRA_PACKAGES:-}"

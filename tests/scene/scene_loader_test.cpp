@@ -247,6 +247,19 @@ TEST(SceneLoader, BadObstaclesAndPredatorsNameTheProblem) {
       "demands, which the Reynolds baseline does not use; use model = \"flock2\" or remove them");
 }
 
+TEST(SceneLoader, RenderSettingsAndAnUnknownBirdMeshPath) {
+  const Scene s = parseScene(kMinimal, "test.toml", std::vector<std::string>{"render.look=dart"});
+  EXPECT_EQ(s.render.look, "dart");
+  EXPECT_EQ(s.render.bird_mesh.substr(s.render.bird_mesh.size() - 19), "meshes/starling.obj");
+  EXPECT_EQ(failure(kMinimal, {"output.render=true", "render.bird_mesh=/no/such/bird.obj"}),
+            "--set render.bird_mesh: [render] bird_mesh: /no/such/bird.obj: no such file");
+  EXPECT_EQ(failure(kMinimal, {"render.width=0"}),
+            "--set render.width: [render] width: expected an integer in [16, 16384] pixels, got 0");
+  EXPECT_EQ(failure(kMinimal, {"render.camera=\"drone\""}),
+            "--set render.camera: [render] camera: expected one of \"fixed\", \"orbit\", "
+            "\"follow\", got \"drone\"");
+}
+
 TEST(SceneLoader, AMissingOrBadMeshFileIsAnErrorAtItsKeyNamingTheFile) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "flock2-scene-mesh";

@@ -89,6 +89,23 @@ TEST(TriangleMesh, DegenerateTrianglesAreDroppedAndCounted) {
   EXPECT_EQ(errorOf(flat), flat.string() + ": every triangle is degenerate (zero area)");
 }
 
+// Found by tools/fuzz.sh mesh: assimp 5.2.5 hangs on a PLY header line it does not know.
+TEST(TriangleMesh, APlyHeaderWithAnUnknownLineIsAnErrorNotAHang) {
+  const fs::path bad = write("unknown-line.ply",
+                             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list uchar int vertex_indices\neeednah_dr\n"
+                             "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(errorOf(bad), bad.string() + ": malformed PLY header at line 9 ('eeednah_dr')");
+  const fs::path good =
+      write("good.ply",
+            "ply\nformat ascii 1.0\ncomment ok\nelement vertex 3\nproperty float x\n"
+            "property float y\nproperty float z\nelement face 1\n"
+            "property list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(loadTriangleMesh(good).triangleCount(), 1u);
+}
+
 TEST(TriangleMesh, NonFiniteVerticesAreRejected) {
   const fs::path bad = write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
   const std::string e = errorOf(bad);

@@ -8,10 +8,10 @@
 #include "bench.hpp"
 #include "demo.hpp"
 #include "energy_command.hpp"
+#include "flock2/version.hpp"
+#include "run_command.hpp"
 #include "sweep_command.hpp"
 #include "waves_command.hpp"
-#include "run_command.hpp"
-#include "flock2/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"flock2: the Flock2 orientation-based flocking model (Hoetzlein 2024) on Bullet"};
@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("flock2 ") + flock2::kVersion);
 
   flock2::cli::DemoOptions demo;
-  CLI::App* demo_cmd = app.add_subcommand("demo", "Fly a few birds through scripted turns and "
-                                                  "print speed, height, bank and power");
+  CLI::App* demo_cmd = app.add_subcommand("demo",
+                                          "Fly a few birds through scripted turns and "
+                                          "print speed, height, bank and power");
   demo_cmd->add_option("--duration", demo.duration, "Simulated time [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -32,27 +33,58 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   flock2::cli::RunCommandOptions run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene headless and write its time series, "
-                                                "final state and resolved scene");
+  CLI::App* run_cmd = app.add_subcommand("run",
+                                         "Run a scene headless and write its time series, "
+                                         "final state and resolved scene");
   run_cmd->add_option("scene", run.scene, "Scene file (TOML)")->required();
-  run_cmd->add_option("--set", run.sets,
-                      "Override a scene key, e.g. --set social.boundary=0 --set flock.0.count=500")
+  run_cmd
+      ->add_option("--set", run.sets,
+                   "Override a scene key, e.g. --set social.boundary=0 --set flock.0.count=500")
       ->take_all();
   run_cmd->add_option("--seed", run.seed, "Random seed (overrides [simulation] seed)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--out", run.out, "Output folder (default out/<scene name>)");
-  run_cmd->add_option("--threads", run.threads, "Threads (default: all cores); outputs do not "
-                                                "depend on it")
+  run_cmd
+      ->add_option("--threads", run.threads,
+                   "Threads (default: all cores); outputs do not "
+                   "depend on it")
       ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
-  run_cmd->add_option("--dbvt-margin", run.dbvt_margin,
-                      "Bullet's gDbvtMargin [m]; results do not depend on it")
+  run_cmd
+      ->add_option("--dbvt-margin", run.dbvt_margin,
+                   "Bullet's gDbvtMargin [m]; results do not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 
   flock2::cli::BenchOptions bench;
-  CLI::App* bench_cmd = app.add_subcommand("bench", "Time fixed scenes: ms per step by stage and "
-                                                    "bird-steps per second");
+  flock2::cli::RunCommandOptions render;
+  render.render = true;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render",
+      "Run a scene and render it off-screen (OSMesa): numbered PNG frames and an MP4 "
+      "(with ffmpeg), or one still with --frame");
+  render_cmd->add_option("scene", render.scene, "Scene file (TOML)")->required();
+  render_cmd->add_option("--out", render.out, "Output folder (default out/<scene name>)");
+  render_cmd
+      ->add_option("--fps", render.fps, "Frames per simulated second (default [render] fps, 25)")
+      ->check(CLI::PositiveNumber);
+  render_cmd->add_option("--size", render.size,
+                         "Image size WIDTHxHEIGHT (default [render], 1280x720)");
+  render_cmd->add_option("--frame", render.frame,
+                         "Run to this time [s] and write one still.png instead");
+  render_cmd->add_option("--camera", render.camera,
+                         "fixed, orbit or follow (default [render] camera)");
+  render_cmd->add_option("--colour", render.colour,
+                         "plain, boundary, acceleration or reacting (default [render] colour)");
+  render_cmd->add_option("--look", render.look, "mesh or dart (default [render] look)");
+  render_cmd->add_option("--set", render.sets, "Override scene keys: key.path=value ...");
+  render_cmd->add_option("--seed", render.seed, "Random seed (overrides [simulation] seed)");
+  render_cmd->add_option("--threads", render.threads, "Threads (default: all cores)");
+  render_cmd->add_flag("--quiet", render.quiet, "No progress line");
+
+  CLI::App* bench_cmd = app.add_subcommand("bench",
+                                           "Time fixed scenes: ms per step by stage and "
+                                           "bird-steps per second");
   bench_cmd->add_option("--birds", bench.birds, "Flock sizes")->capture_default_str();
   bench_cmd->add_option("--settle-steps", bench.settle_steps, "Steps before timing")
       ->check(CLI::NonNegativeNumber)
@@ -63,12 +95,15 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "Threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   bench_cmd->add_option("--csv", bench.csv, "Append the results to this CSV file");
-  bench_cmd->add_option("--dbvt-margin", bench.dbvt_margin,
-                        "Bullet's gDbvtMargin [m] (Bullet's own is 0.05)")
+  bench_cmd
+      ->add_option("--dbvt-margin", bench.dbvt_margin,
+                   "Bullet's gDbvtMargin [m] (Bullet's own is 0.05)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  bench_cmd->add_option("--layouts", bench.layouts, "sparse (~19 birds in view within 10 m) "
-                                                    "and/or dense (~150)")
+  bench_cmd
+      ->add_option("--layouts", bench.layouts,
+                   "sparse (~19 birds in view within 10 m) "
+                   "and/or dense (~150)")
       ->check(CLI::IsMember({"sparse", "dense"}))
       ->capture_default_str();
   bench_cmd->add_option("--models", bench.models, "flock2 and/or reynolds")
@@ -76,10 +111,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   flock2::cli::EnergyOptions energy;
-  CLI::App* energy_cmd = app.add_subcommand(
-      "energy", "Regenerate the paper's Table 1 and Figs. 5-6: Flock2 (torque), Flock2 "
-                "(kinematic comparison mode) and Reynolds, 10,000 birds each");
-  energy_cmd->add_option("--scenes", energy.scenes, "Folder with energy-*.toml")->capture_default_str();
+  CLI::App* energy_cmd =
+      app.add_subcommand("energy",
+                         "Regenerate the paper's Table 1 and Figs. 5-6: Flock2 (torque), Flock2 "
+                         "(kinematic comparison mode) and Reynolds, 10,000 birds each");
+  energy_cmd->add_option("--scenes", energy.scenes, "Folder with energy-*.toml")
+      ->capture_default_str();
   energy_cmd->add_option("--out", energy.out, "Output folder")->capture_default_str();
   energy_cmd->add_option("--set", energy.sets, "Override a key in all three scenes")->take_all();
   energy_cmd->add_option("--threads", energy.threads, "Threads (default: all cores)")
@@ -88,9 +125,11 @@ int main(int argc, char** argv) {
 
   flock2::cli::WavesOptions waves;
   CLI::App* waves_cmd = app.add_subcommand(
-      "waves", "Regenerate the paper's Fig. 8 pair: frequency analysis of Flock2 and Reynolds, "
-               "10,000 birds, 40 s");
-  waves_cmd->add_option("--scenes", waves.scenes, "Folder with waves-*.toml")->capture_default_str();
+      "waves",
+      "Regenerate the paper's Fig. 8 pair: frequency analysis of Flock2 and Reynolds, "
+      "10,000 birds, 40 s");
+  waves_cmd->add_option("--scenes", waves.scenes, "Folder with waves-*.toml")
+      ->capture_default_str();
   waves_cmd->add_option("--out", waves.out, "Output folder")->capture_default_str();
   waves_cmd->add_option("--set", waves.sets, "Override a key in both scenes")->take_all();
   waves_cmd->add_option("--threads", waves.threads, "Threads (default: all cores)")
@@ -99,8 +138,9 @@ int main(int argc, char** argv) {
 
   flock2::cli::SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
-      "sweep", "Run a scene over a range of one key, each variant its own process (resumable); "
-               "collect sweep.csv and a figure per metric");
+      "sweep",
+      "Run a scene over a range of one key, each variant its own process (resumable); "
+      "collect sweep.csv and a figure per metric");
   sweep_cmd->add_option("scene", sweep.scene, "Scene file (TOML)")->required();
   sweep_cmd->add_option("--vary", sweep.vary, "key=start:stop:step, e.g. social.fov=90:360:30")
       ->required();
@@ -130,6 +170,7 @@ int main(int argc, char** argv) {
   }
   if (*demo_cmd) return flock2::cli::runDemo(demo);
   if (*run_cmd) return flock2::cli::runCommand(run);
+  if (*render_cmd) return flock2::cli::runCommand(render);
   if (*bench_cmd) return flock2::cli::runBench(bench);
   if (*energy_cmd) return flock2::cli::runEnergy(energy);
   if (*waves_cmd) return flock2::cli::runWaves(waves);

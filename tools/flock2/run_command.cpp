@@ -7,6 +7,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "flock2/run/scene_run.hpp"
@@ -21,14 +22,66 @@ extern "C" void onSignal(int) {
   g_stop.store(true);
 }
 
+// frames/ -> video.mp4 with ffmpeg (H.264, yuv420p, so every player shows it), if installed.
+void makeVideo(const std::filesystem::path& dir, double fps) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    std::printf(
+        "video: ffmpeg is not installed; the frames are in %s/frames (tools/setup.sh "
+        "installs ffmpeg)\n",
+        dir.string().c_str());
+    return;
+  }
+  char command[2048];
+  std::snprintf(command, sizeof command,
+                "ffmpeg -y -loglevel error -framerate %.6g -i '%s/frames/frame_%%05d.png' "
+                "-c:v libx264 -pix_fmt yuv420p -crf 20 -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
+                "'%s/video.mp4.partial.mp4' && mv '%s/video.mp4.partial.mp4' '%s/video.mp4'",
+                fps, dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
+  if (std::system(command) == 0) {
+    std::printf("video: %s\n", (dir / "video.mp4").string().c_str());
+  } else {
+    std::fprintf(stderr, "warning: ffmpeg failed; the frames are in %s/frames\n", dir.c_str());
+  }
+}
+
 }  // namespace
 
 int runCommand(const RunCommandOptions& o) {
   std::vector<std::string> sets = o.sets;
   if (o.seed >= 0) sets.push_back("simulation.seed=" + std::to_string(o.seed));
+  if (o.render) {  // the render subcommand's options, as overrides the loader checks
+    if (!o.size.empty()) {
+      int w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &tail) != 2) {
+        std::fprintf(stderr, "error: --size %s: expected WIDTHxHEIGHT in pixels, e.g. 1280x720\n",
+                     o.size.c_str());
+        return 2;
+      }
+      sets.push_back("render.width=" + std::to_string(w));
+      sets.push_back("render.height=" + std::to_string(h));
+    }
+    if (o.fps > 0) sets.push_back("render.fps=" + std::to_string(o.fps));
+    if (!o.camera.empty()) sets.push_back("render.camera=\"" + o.camera + "\"");
+    if (!o.colour.empty()) sets.push_back("render.colour=\"" + o.colour + "\"");
+    if (!o.look.empty()) sets.push_back("render.look=\"" + o.look + "\"");
+    if (o.frame >= 0) {
+      if (!(o.frame > 0)) {
+        std::fprintf(stderr, "error: --frame %g: expected a time > 0 s\n", o.frame);
+        return 2;
+      }
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", o.frame);
+      sets.push_back(std::string("simulation.duration=") + buf);
+      std::snprintf(buf, sizeof buf, "%.17g", 0.5 * o.frame);
+      sets.push_back(std::string("simulation.settle_time=") + buf);
+    }
+    sets.push_back("output.render=true");  // so the loader checks the meshes; a still turns it off
+  }
   Scene scene;
   try {
     scene = loadScene(o.scene, sets);
+    if (o.render && o.frame >= 0) scene.output.render = false;
   } catch (const SceneError& e) {
     for (const std::string& m : e.messages()) std::fprintf(stderr, "error: %s\n", m.c_str());
     return 2;
@@ -38,6 +91,7 @@ int runCommand(const RunCommandOptions& o) {
                               : std::filesystem::path(o.out);
   run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
   run.dbvt_margin = o.dbvt_margin;
+  run.still = o.render && o.frame >= 0;
   {  // An output folder that cannot be written is a usage error, found before the run.
     std::error_code ec;
     std::filesystem::create_directories(run.out_dir, ec);
@@ -117,6 +171,15 @@ int runCommand(const RunCommandOptions& o) {
           100 * r.analysis_seconds / r.wall_seconds);
       plotSpectrum(run.out_dir, o.scene, r.trend_slope, r.trend_intercept);
     }
+    if (r.frames > 0 || run.still) {
+      std::printf("render: %ld frame%s at %lldx%lld in %.1f s (%.1f ms per frame)\n",
+                  r.frames + (run.still ? 1 : 0), r.frames + run.still == 1 ? "" : "s",
+                  static_cast<long long>(scene.render.width),
+                  static_cast<long long>(scene.render.height), r.render_seconds,
+                  1000 * r.render_seconds / double(r.frames + (run.still ? 1 : 0)));
+    }
+    if (run.still) std::printf("still: %s\n", (run.out_dir / "still.png").string().c_str());
+    if (r.frames > 0) makeVideo(run.out_dir, scene.render.fps);
     const bool obstacles = !scene.obstacles.empty(), predators = !scene.predators.empty();
     if (obstacles) {
       std::printf("obstacles: %ld collisions (new bird-obstacle contacts), %ld ground contacts\n",

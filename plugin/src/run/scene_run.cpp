@@ -13,6 +13,8 @@
 #include "flock2/analysis/energy.hpp"
 #include "flock2/analysis/spectrum.hpp"
 #include "flock2/io/csv_writer.hpp"
+#include "flock2/render/offscreen_context.hpp"
+#include "flock2/render/scene_renderer.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/scene/scene_world.hpp"
 #include "flock2/world/contact_counter.hpp"
@@ -267,8 +269,26 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
                             std::vector<std::string>{"time_s", "frequency_hz", "power_rad2ps4"});
   }
 
+  // Frames: an off-screen GL context and the scene renderer, only when asked for.
+  std::unique_ptr<OffscreenContext> gl;
+  std::unique_ptr<SceneRenderer> painter;
+  if (scene.output.render || options.still) {
+    gl = std::make_unique<OffscreenContext>(int(scene.render.width), int(scene.render.height));
+    painter = std::make_unique<SceneRenderer>(world, *instance, scene.render);
+  }
+  const long frame_every = std::max(1L, std::lround(1.0 / (scene.render.fps * dt)));
+  if (scene.output.render) std::filesystem::create_directories(options.out_dir / "frames");
+  auto renderFrame = [&](long step) {
+    const auto r0 = Clock::now();
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05ld.png", result.frames);
+    writePng(options.out_dir / "frames" / name, painter->render(step * dt));
+    ++result.frames;
+    result.render_seconds += seconds(r0);
+  };
   record(0);
   if (trajectory) recordTrajectory(0);
+  if (scene.output.render) renderFrame(0);
   auto last_progress = Clock::now();
   long flown = 0;
   for (long step = 1; step <= steps; ++step) {
@@ -309,6 +329,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
       result.analysis_seconds += seconds(a0);
     }
     if (step % series_every == 0) record(step);
+    if (scene.output.render && step % frame_every == 0) renderFrame(step);
     if (trajectory && step % scene.output.trajectory_every == 0) recordTrajectory(step);
     if (options.progress && seconds(last_progress) >= 1.0) {
       options.progress({step * dt, steps * dt, seconds(start)});
@@ -316,6 +337,11 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
     }
   }
   if (trajectory) trajectory->flush();
+  if (options.still) {
+    const auto r0 = Clock::now();
+    writePng(options.out_dir / "still.png", painter->render(flown * dt));
+    result.render_seconds += seconds(r0);
+  }
   if (scene.output.final_state) {
     flock.readState(state);
     CsvWriter out(options.out_dir / "final_state.csv",

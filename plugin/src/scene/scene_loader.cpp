@@ -420,6 +420,8 @@ void readHunt(TableReader& r, HuntParams& h) {
   r.number("lead_time", h.lead_time, atLeast(0), " s");
 }
 
+void readRender(TableReader& r, RenderSettings& v, const Context& ctx);
+
 // Mesh paths: relative to the scene file's folder (to the working folder for --set and for
 // text without a file), stored absolute.
 std::string resolveMeshPath(const std::string& mesh, const toml::node* node, const Context& ctx) {
@@ -518,6 +520,32 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
   if (s.birdCount() > 2'000'000) {
     ctx.error(ctx.file, "more than 2,000,000 birds in all [[flock]] tables");
   }
+}
+
+void readRender(TableReader& r, RenderSettings& v, const Context& ctx) {
+  r.integer("width", v.width, 16, 16384, " pixels");
+  r.integer("height", v.height, 16, 16384, " pixels");
+  r.number("fps", v.fps, {0, 1000, true, false}, " frames per simulated second");
+  r.integer("samples", v.samples, 0, 16, " per pixel");
+  r.choice("look", v.look, {"mesh", "dart"});
+  r.choice("colour", v.colour, {"plain", "boundary", "acceleration", "reacting"});
+  r.number("acceleration_max", v.acceleration_max, above(0), " rad/s^2");
+  r.number("bird_scale", v.bird_scale, {0, 1000, true, false}, "");
+  r.text("bird_mesh", v.bird_mesh);
+  r.text("predator_mesh", v.predator_mesh);
+  r.choice("camera", v.camera, {"fixed", "orbit", "follow"});
+  r.vec3("position", v.position, " m");
+  r.vec3("target", v.target, " m");
+  r.number("fov", v.fov, {0, 180, true, true}, " degrees");
+  r.number("distance", v.distance, above(0), " m");
+  r.number("elevation", v.elevation, between(-1e4, 1e4), " m");
+  r.number("orbit_period", v.orbit_period, above(0), " s");
+  const std::string meshes = FLOCK2_MESH_DIR;
+  v.bird_mesh = v.bird_mesh.empty() ? meshes + "/starling.obj"
+                                    : resolveMeshPath(v.bird_mesh, r.node("bird_mesh"), ctx);
+  v.predator_mesh = v.predator_mesh.empty()
+                        ? meshes + "/falcon.obj"
+                        : resolveMeshPath(v.predator_mesh, r.node("predator_mesh"), ctx);
 }
 
 // Obstacles and predators: shape-specific keys, mesh files, spawns inside the world.
@@ -663,10 +691,13 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   output.integer("spectrum_hop", s.output.spectrum_hop, 1, 1 << 16, " samples");
   output.number("event_threshold", s.output.event_threshold, above(0), "");
   output.integer("trajectory_every", s.output.trajectory_every, 0, 1'000'000'000, " steps");
+  output.boolean("render", s.output.render);
   output.number("cluster_distance", s.output.cluster_distance, above(0), " m");
   output.integer("min_subflock", s.output.min_subflock, 1, 1'000'000'000, " birds");
   output.number("close_distance", s.output.close_distance, above(0), " m");
 
+  TableReader render(section("render"), "render", ctx);
+  readRender(render, s.render, ctx);
   TableReader avoidance(section("avoidance"), "avoidance", ctx);
   avoidance.number("look_ahead", s.avoidance.look_ahead, above(0), " m");
   avoidance.number("ray_angle", s.avoidance_ray_angle_deg, {0, 90, false, true}, " degrees");
@@ -713,7 +744,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   });
   const std::vector<std::string> tables = {
       "simulation", "world",     "flight",   "social",          "reynolds", "output", "flock",
-      "obstacle",   "avoidance", "predator", "predator_flight", "hunt",     "escape"};
+      "obstacle",   "avoidance", "predator", "predator_flight", "hunt",     "escape", "render"};
   for (auto&& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(tables.begin(), tables.end(), key) != tables.end()) continue;
@@ -721,12 +752,12 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
     const std::string sg = suggestion(key, tables);
     msg += sg.empty() ? "; expected one of [simulation], [world], [flight], [social], [reynolds], "
                         "[output], [[flock]], [[obstacle]], [avoidance], [[predator]], "
-                        "[predator_flight], [hunt], [escape]"
+                        "[predator_flight], [hunt], [escape], [render]"
                       : "; did you mean \"" + sg + "\"?";
     ctx.error(ctx.where(k.source(), key), msg);
   }
   for (TableReader* r : {&sim, &world, &flight, &social, &reynolds, &output, &avoidance,
-                         &predator_flight, &hunt, &escape}) {
+                         &predator_flight, &hunt, &escape, &render}) {
     r->finish();
   }
   for (auto* list : {&flocks, &obstacles, &predators}) {
@@ -735,6 +766,17 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   if (ctx.errors.empty()) checkCombinations(s, ctx, sim, world, flight, output, flocks);
   if (ctx.errors.empty())
     checkWorldObjects(s, ctx, sim, predator_flight, hunt, obstacles, predators);
+  if (ctx.errors.empty() && s.output.render) {  // the meshes frames need, read now
+    for (const char* key : {"bird_mesh", "predator_mesh"}) {
+      const bool bird = std::string(key) == "bird_mesh";
+      if (!bird && s.predators.empty()) continue;
+      try {
+        loadTriangleMesh(bird ? s.render.bird_mesh : s.render.predator_mesh);
+      } catch (const MeshError& e) {
+        ctx.error(render.whereOf(key), render.label(key) + e.what());
+      }
+    }
+  }
   if (!ctx.errors.empty()) throw SceneError(ctx.errors);
   return s;
 }
@@ -925,6 +967,25 @@ std::string resolvedSceneToml(const Scene& s) {
   num("detection_radius", s.escape.detection_radius);
   num("fov", s.escape_fov_deg);
   num("strength", s.escape.strength);
+  const RenderSettings& rs = s.render;
+  o << "\n[render]\n";
+  integer("width", rs.width);
+  integer("height", rs.height);
+  num("fps", rs.fps);
+  integer("samples", rs.samples);
+  text("look", rs.look);
+  text("colour", rs.colour);
+  num("acceleration_max", rs.acceleration_max);
+  num("bird_scale", rs.bird_scale);
+  text("bird_mesh", rs.bird_mesh);
+  text("predator_mesh", rs.predator_mesh);
+  text("camera", rs.camera);
+  vec("position", rs.position);
+  vec("target", rs.target);
+  num("fov", rs.fov);
+  num("distance", rs.distance);
+  num("elevation", rs.elevation);
+  num("orbit_period", rs.orbit_period);
   o << "\n[output]\n";
   num("series_interval", s.output.series_interval);
   boolean("final_state", s.output.final_state);
@@ -934,6 +995,7 @@ std::string resolvedSceneToml(const Scene& s) {
   integer("spectrum_hop", s.output.spectrum_hop);
   num("event_threshold", s.output.event_threshold);
   integer("trajectory_every", s.output.trajectory_every);
+  boolean("render", s.output.render);
   num("cluster_distance", s.output.cluster_distance);
   integer("min_subflock", s.output.min_subflock);
   num("close_distance", s.output.close_distance);

@@ -87,12 +87,38 @@ std::string unsupported(const std::string& name, const std::string& ext) {
   return name + ": unsupported mesh format '." + ext + "' (use OBJ, glTF/GLB, STL, PLY or FBX)";
 }
 
+// assimp 5.2.5 loops for ever on an ASCII or binary PLY header with a line it does not know
+// (found by tools/fuzz.sh mesh; tests/fuzz/regressions/mesh/ply-unknown-header-line). So the
+// header is checked here first: every line up to end_header must start with a PLY keyword.
+void checkPlyHeader(const char* data, std::size_t size, const std::string& name) {
+  std::size_t pos = 0;
+  for (int line = 1; pos < size; ++line) {
+    std::size_t end = pos;
+    while (end < size && data[end] != '\n') ++end;
+    std::string text(data + pos, end - pos);
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    const std::string word = text.substr(0, text.find_first_of(" \t"));
+    if (line == 1 && word != "ply") throw MeshError(name + ": not a PLY file (no 'ply' line 1)");
+    if (word == "end_header") return;
+    if (line > 1 && word != "format" && word != "comment" && word != "obj_info" &&
+        word != "element" && word != "property") {
+      throw MeshError(name + ": malformed PLY header at line " + std::to_string(line) + " ('" +
+                      text.substr(0, 40) + "')");
+    }
+    pos = end + 1;
+  }
+  throw MeshError(name + ": malformed PLY header (no end_header line)");
+}
+
 }  // namespace
 
 TriangleMesh parseTriangleMesh(const void* data, std::size_t size, const std::string& format_hint,
                                const std::string& name) {
   if (!supportedFormat(format_hint)) throw MeshError(unsupported(name, format_hint));
   if (size == 0) throw MeshError(name + ": the file is empty");
+  if (format_hint == "ply" || format_hint == "PLY") {
+    checkPlyHeader(static_cast<const char*>(data), size, name);
+  }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
   if (!scene) throw MeshError(name + ": " + importer.GetErrorString());
@@ -114,6 +140,12 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& path) {
     throw MeshError(name + ": cannot be read (permissions?)");
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throw MeshError(name + ": the file is empty");
+  if (ext == "ply" || ext == "PLY") {  // the header, up to 1 MB of it (see checkPlyHeader)
+    std::ifstream in(path, std::ios::binary);
+    std::string head(1 << 20, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    checkPlyHeader(head.data(), std::size_t(in.gcount()), name);
+  }
   // From the file itself, so a glTF's buffers and an OBJ's materials resolve beside it.
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path.string(), kImportFlags);

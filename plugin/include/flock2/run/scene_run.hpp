@@ -31,6 +31,9 @@ struct RunOptions {
   /// broadphase leaves every other step (notes/bullet-notes.md 3.4); it changes no result, since
   /// neighbour tests are exact, and cuts Bullet's step by 40 % at 5,000 birds.
   double dbvt_margin = 0.5;
+  /// Render one still of the end state as still.png ([render] settings), whatever
+  /// output.render says.
+  bool still = false;
   /// When set and true, the run stops after the current step, writes the final state and
   /// closes every file (e.g. from a SIGINT handler). RunResult::interrupted tells.
   const std::atomic<bool>* stop = nullptr;
@@ -57,6 +60,8 @@ struct RunResult {
   long ground_collisions = 0;                   ///< new bird-ground contacts over the run
   long catches = 0;                             ///< predator catches over the run
   long strikes = 0;                             ///< predator strikes begun over the run
+  long frames = 0;                              ///< PNG frames rendered (output.render)
+  double render_seconds = 0;  ///< wall time spent rendering and writing frames [s]
 };
 
 /// A run stopped by a non-finite value; the outputs written up to that step are complete CSV.
@@ -87,6 +92,8 @@ std::vector<std::string> worldSeriesColumns(const Scene& scene);
 /// duration, one substep per step, writing into options.out_dir:
 /// - scene.toml: the resolved scene (every default filled, seed, program version);
 /// - series.csv: seriesColumns() and worldSeriesColumns() every output.series_interval, from t = 0;
+/// - frames/frame_NNNNN.png (if output.render): [render] fps frames per simulated second from
+///   t = 0; still.png (if RunOptions::still): the end state;
 /// - predators.csv (with predators): each predator's position, speed and state at every series
 ///   row; catches.csv: one row per catch (time, predator, bird);
 /// - final_state.csv: every bird at the end (if output.final_state);

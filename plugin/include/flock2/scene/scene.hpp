@@ -78,6 +78,33 @@ struct PredatorSpawn {
   double speed = 15.0;               ///< [m/s]
 };
 
+/// [render]: how frames of a run are drawn (flock2 render, or output.render in flock2 run).
+struct RenderSettings {
+  std::int64_t width = 1280;  ///< [pixels]
+  std::int64_t height = 720;  ///< [pixels]
+  double fps = 25.0;          ///< frames per simulated second
+  std::int64_t samples = 4;   ///< multisampling per pixel (0 = off)
+  std::string look = "mesh";  ///< "mesh" (the starling mesh) or "dart" (the paper's Fig. 7)
+  /// "plain", "boundary" (boundary-term birds in the paper's orange), "acceleration" (|angular
+  /// acceleration| as a colour ramp with a legend) or "reacting" (birds reacting to a predator).
+  std::string colour = "plain";
+  double acceleration_max = 50.0;  ///< top of the acceleration ramp [rad/s^2]
+  double bird_scale = 3.0;         ///< birds drawn this many times life size, to show at distance
+  /// Bird and predator meshes; relative paths from the scene file's folder, stored absolute.
+  /// Defaults: this project's meshes/starling.obj and meshes/falcon.obj.
+  std::string bird_mesh;
+  std::string predator_mesh;
+  /// "fixed" (position, target), "orbit" (around the flock centroid) or "follow" (behind the
+  /// flock centroid, along the flock's mean velocity).
+  std::string camera = "orbit";
+  Vec3 position{0.0, 60.0, -180.0};  ///< fixed camera eye [m]
+  Vec3 target{0.0, 50.0, 0.0};       ///< fixed camera target [m]
+  double fov = 50.0;                 ///< vertical field of view [deg]
+  double distance = 150.0;           ///< orbit radius / follow distance from the centroid [m]
+  double elevation = 15.0;           ///< orbit / follow: camera height above the centroid [m]
+  double orbit_period = 60.0;        ///< orbit: one turn takes this long [s]
+};
+
 /// [output]: what a run records.
 struct OutputSettings {
   double series_interval = 0.1;        ///< time-series row interval [s]
@@ -88,6 +115,7 @@ struct OutputSettings {
   std::int64_t spectrum_hop = 8;       ///< samples between transforms (see SpectrumParams::hop)
   double event_threshold = 0.01;  ///< spectral events: SE this far above its trend (1 %, Fig. 8)
   std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
+  bool render = false;                ///< write frames/ (PNG) as [render] says
   /// Birds this close [m] are linked into one cluster. Ours: 5 m, half the visual radius R and
   /// about twice the 2-3 m nearest-neighbour spacing these flocks settle at.
   double cluster_distance = 5.0;
@@ -120,6 +148,7 @@ struct Scene {
   /// [escape]: prey reaction (field_of_view here in radians; the file's fov in degrees below).
   PredatorEscapeParams escape;
   double escape_fov_deg = 360.0;
+  RenderSettings render;  ///< [render]
   OutputSettings output;
 
   /// Total birds over all [[flock]] entries.
