@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace flock2 {
@@ -104,6 +105,18 @@ TEST(TriangleMesh, APlyHeaderWithAnUnknownLineIsAnErrorNotAHang) {
             "property list uchar int vertex_indices\nend_header\n"
             "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_EQ(loadTriangleMesh(good).triangleCount(), 1u);
+}
+
+// Found by tools/fuzz.sh mesh: this PLY makes assimp 5.2.5 abort in an ai_assert of its
+// triangulation. The import runs in a child process, so it is an error here, not a crash.
+TEST(TriangleMesh, AFileThatCrashesAssimpIsAnError) {
+  std::ifstream in(fs::path(FLOCK2_SOURCE_DIR) / "tests/fuzz/regressions/mesh/ply-triangulate-assert",
+                   std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  const fs::path bad = write("assert.ply", bytes.substr(1));  // the fuzz input's format byte off
+  EXPECT_EQ(errorOf(bad), bad.string() + ": assimp crashed reading the file (signal 6); the "
+                                         "file is malformed");
 }
 
 TEST(TriangleMesh, NonFiniteVerticesAreRejected) {

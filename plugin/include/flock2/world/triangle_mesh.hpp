@@ -39,15 +39,17 @@ struct TriangleMesh {
 /// (notes/bullet-notes.md 6).
 inline constexpr std::size_t kMaxMeshTriangles = std::size_t(1) << 21;
 
-/// Reads `path` with assimp. Throws MeshError naming the file when it is missing, a folder,
-/// unreadable, in a format assimp does not read, malformed, has no triangles, has a non-finite
-/// vertex, or has more than kMaxMeshTriangles triangles. Degenerate triangles (zero area or a
-/// repeated vertex) are dropped and counted.
-TriangleMesh loadTriangleMesh(const std::filesystem::path& path);
+/// Reads `path` (OBJ, glTF/GLB, STL, PLY or FBX) with assimp. Throws MeshError naming the file
+/// when it is missing, a folder, not a regular file, unreadable, empty, in another format,
+/// malformed, has no triangles, has a non-finite vertex, or has more than kMaxMeshTriangles
+/// triangles. Degenerate triangles (zero area or a repeated vertex) are dropped and counted.
+/// assimp runs in a forked child process: a file that crashes it (Debian's assimp 5.2.5 aborts
+/// on some) or keeps it busy past `timeout_seconds` is a MeshError too, never a crash or hang.
+TriangleMesh loadTriangleMesh(const std::filesystem::path& path, double timeout_seconds = 60.0);
 
 /// Reads a mesh from memory; `format_hint` is a file extension such as "obj" and `name` is used
-/// in messages. Same checks as loadTriangleMesh.
+/// in messages. Same checks and isolation as loadTriangleMesh.
 TriangleMesh parseTriangleMesh(const void* data, std::size_t size, const std::string& format_hint,
-                               const std::string& name);
+                               const std::string& name, double timeout_seconds = 60.0);
 
 }  // namespace flock2
