@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -170,6 +171,11 @@ RawMesh importIsolated(const std::function<const aiScene*(Assimp::Importer&)>& r
   }
   if (child == 0) {  // the child: import, send, leave without running the parent's exit code
     ::close(fds[0]);
+    // Die of a crash quietly: the default action, not handlers inherited from the parent (a
+    // sanitizer's or a fuzzer's would report the child's crash as the parent's). assimp's own
+    // messages go nowhere; its error string comes back through the pipe.
+    for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
+    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, STDERR_FILENO);
     Assimp::Importer importer;
     const aiScene* scene = nullptr;
     try {
