@@ -154,7 +154,7 @@ bool readVector(const std::string& in, std::size_t& pos, std::vector<T>& v) {
   pos += sizeof n;
   if (n > (in.size() - pos) / sizeof(T)) return false;
   v.resize(n);
-  std::memcpy(v.data(), in.data() + pos, n * sizeof(T));
+  if (n > 0) std::memcpy(v.data(), in.data() + pos, n * sizeof(T));  // data() may be null at 0
   pos += n * sizeof(T);
   return true;
 }
