@@ -44,6 +44,10 @@ target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::Open
   PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 assimp::assimp PkgConfig::OSMESA
   PkgConfig::LIBPNG)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
+# The neighbour scan's comparisons vectorise only when the compiler may assume they do not
+# trap; nothing here enables floating-point traps, and the results are unchanged.
+set_source_files_properties(src/bullet/broadphase_neighbours.cpp PROPERTIES
+  COMPILE_OPTIONS -fno-trapping-math)
 # Where the project's own meshes are (the default bird and predator meshes of [render]).
 target_compile_definitions(flock2 PRIVATE FLOCK2_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -99,6 +99,45 @@ TEST(BroadphaseNeighbours, AgreesExactlyWithBruteForceIncludingSeamsAndTheRadius
   }
 }
 
+TEST(BroadphaseNeighbours, ASmallWrappedWorldAndAReAddedBodyStillAgree) {
+  // The narrowest world allowed (2 R + 1 m): a block's query and its periodic images overlap,
+  // so birds are reported through two images and must count once.
+  PeriodicBox box;
+  box.min = Vec3(-10.5, 0, -10.5);
+  box.max = Vec3(10.5, 60, 10.5);
+  box.wrap_x = box.wrap_z = true;
+  NeighbourParams params;
+  params.count_cap = 20;
+  testing::TestWorld w;
+  Flock flock(w.world, FlightParams{});
+  flock.setPeriodicBox(box);
+  flock.enableNeighbourSearch(params);
+  flock.setThreads(2);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 600; ++i) {
+    flock.addBird({Vec3(10.4 * u(rng), 30 + 25 * u(rng), 10.4 * u(rng)),
+                   Vec3(10 * Vec3(u(rng), 0.2 * u(rng), u(rng)).normalized())});
+  }
+  int links = 0;
+  for (int step = 0; step < 8; ++step) {
+    if (step == 4) {
+      // A caller takes a bird's body out of the world and puts it back: it gets a new
+      // broadphase proxy, and the search must still recognise it.
+      auto& body = const_cast<btRigidBody&>(flock.body(17));
+      const auto* before = body.getBroadphaseHandle();
+      const int group = before->m_collisionFilterGroup, mask = before->m_collisionFilterMask;
+      const int id = before->m_uniqueId;
+      w.world.removeRigidBody(&body);
+      w.world.addRigidBody(&body, group, mask);
+      ASSERT_NE(body.getBroadphaseHandle()->m_uniqueId, id);
+    }
+    w.world.stepSimulation(0.005f, 1, 0.005f);
+    expectSame(flock.neighbourhood(), bruteForce(flock.snapshot(), params, box), links);
+  }
+  EXPECT_GT(links, 8 * 600 * 5);
+}
+
 TEST(BroadphaseNeighbours, OtherFlocksAndStaticBodiesAreNotNeighbours) {
   testing::TestWorld w;
   btBoxShape ground_shape(btVector3(50, 1, 50));

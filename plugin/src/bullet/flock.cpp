@@ -58,14 +58,14 @@ std::size_t Flock::addBird(const BirdSpawn& spawn) {
   demands_.resize(n);
   social_forces_.resize(n, Vec3::Zero());
   bad_.resize(n, 0);
+  proxies_.resize(n, nullptr);
   telemetry_.resize(n);
   if (search_) neighbourhood_.resize(n);
   return n - 1;
 }
 
 void Flock::enableNeighbourSearch(const NeighbourParams& params) {
-  search_ = std::make_unique<BroadphaseNeighbourSearch>(*world_.getBroadphase(), this, params,
-                                                        box_);
+  search_ = std::make_unique<BroadphaseNeighbourSearch>(*world_.getBroadphase(), params, box_);
   neighbourhood_.resize(bodies_.size());
 }
 
@@ -130,10 +130,11 @@ void Flock::substep(double dt) {
     snapshot_.velocity[i] = detail::toEigen(b.getLinearVelocity());
     snapshot_.orientation[i] = detail::toEigen(b.getOrientation()).normalized();
     snapshot_.angular_velocity[i] = detail::toEigen(b.getAngularVelocity());
+    proxies_[i] = b.getBroadphaseHandle();
   }
   lap(clock, times_.gather);
   // neighbours: broadphase queries.
-  if (search_) search_->search(snapshot_, dt, neighbourhood_, threads_);
+  if (search_) search_->search(snapshot_, proxies_, dt, neighbourhood_, threads_);
   lap(clock, times_.neighbours);
   // perceive: turn demands (or social forces) for this substep.
   const SubstepView view{snapshot_, search_ ? &neighbourhood_ : nullptr, time_, dt, threads_};

@@ -191,6 +191,7 @@ class Flock {
   int threads_ = 1;
   StageTimes times_;
   FlockFault fault_;
+  std::vector<const btBroadphaseProxy*> proxies_;  // per bird: its body's broadphase proxy
   std::vector<std::uint8_t> bad_;  // per bird: index into the quantity names + 1, 0 = fine
   long substeps_ = 0;
   double time_ = 0.0;

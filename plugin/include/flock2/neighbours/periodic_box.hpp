@@ -23,9 +23,23 @@ struct PeriodicBox {
   /// The displacement from `from` to `to` through the nearest periodic image [m].
   Vec3 displacement(const Vec3& from, const Vec3& to) const {
     Vec3 d = to - from;
-    if (wrap_x) d.x() -= lengthX() * std::round(d.x() / lengthX());
-    if (wrap_z) d.z() -= lengthZ() * std::round(d.z() / lengthZ());
+    // Up to half a length (inclusive) this image is the nearest; beyond it, the nearest
+    // multiple of the length is removed. For |d| < 1.5 lengths (any two points inside the box)
+    // that is wrapComponent(), the branch-free form the neighbour search uses.
+    if (wrap_x && std::abs(d.x()) > 0.5 * lengthX()) {
+      d.x() -= lengthX() * std::round(d.x() / lengthX());
+    }
+    if (wrap_z && std::abs(d.z()) > 0.5 * lengthZ()) {
+      d.z() -= lengthZ() * std::round(d.z() / lengthZ());
+    }
     return d;
+  }
+
+  /// One wrapped component of a displacement `d` with |d| < 1.5 `length` [m], equal to what
+  /// displacement() gives for it (branch-free, so loops over candidates vectorise).
+  static double wrapComponent(double d, double length) {
+    const double half = 0.5 * length;
+    return d - (d > half ? length : 0.0) + (d < -half ? length : 0.0);
   }
 
   /// `p` mapped into the box along the wrapped axes (other axes unchanged) [m].
