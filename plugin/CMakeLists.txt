@@ -20,6 +20,7 @@ add_library(flock2
   src/bullet/broadphase_neighbours.cpp
   src/bullet/tick_hook.cpp
   src/bullet/flock.cpp
+  src/bullet/parallel_world.cpp
   src/bullet/turn_demand_source.cpp
   src/bullet/demand_chain.cpp
   src/world/triangle_mesh.cpp

@@ -15,6 +15,7 @@ add_executable(flock2_tests
   run/scene_run_test.cpp
   bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp
+  bullet/parallel_world_test.cpp
   bullet/tick_hook_test.cpp
   world/triangle_mesh_test.cpp
   world/obstacle_field_test.cpp

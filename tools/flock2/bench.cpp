@@ -13,7 +13,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "flock2/bullet/parallel_world.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/scene/scene_world.hpp"
 #include "flock2/version.hpp"
@@ -64,6 +67,34 @@ std::string cpuModel() {
   return "unknown";
 }
 
+// Wall time per Bullet BT_PROFILE zone, through Bullet's custom zone hooks (bullet-notes 4):
+// zones nest, so each keeps its start on a stack; only the bench installs these.
+struct ZoneTimes {
+  std::vector<std::pair<const char*, std::chrono::steady_clock::time_point>> open;
+  std::vector<std::pair<std::string, double>> total;  // zone name, seconds (first-seen order)
+};
+ZoneTimes g_zones;
+
+void enterZone(const char* name) {
+  g_zones.open.emplace_back(name, std::chrono::steady_clock::now());
+}
+
+void leaveZone() {
+  if (g_zones.open.empty()) return;
+  const auto [name, start] = g_zones.open.back();
+  g_zones.open.pop_back();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Indented by depth.
+  const std::string label = std::string(2 * g_zones.open.size(), ' ') + name;
+  for (auto& [zone, t] : g_zones.total) {
+    if (zone == label) {
+      t += s;
+      return;
+    }
+  }
+  g_zones.total.emplace_back(label, s);
+}
+
 double elapsed(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -105,14 +136,25 @@ int runBench(const BenchOptions& o) {
     btCollisionDispatcher dispatcher(&config);
     btDbvtBroadphase broadphase;
     btSequentialImpulseConstraintSolver solver;
-    btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+    ParallelDynamicsWorld world(&dispatcher, &broadphase, &solver, &config, threads);
     auto inst = addSceneToWorld(world, scene, threads);
     const float dt = float(scene.simulation.dt);
     for (int i = 0; i < o.settle_steps; ++i) world.stepSimulation(dt, 1, dt);
+    btEnterProfileZoneFunc* const bullet_enter = btGetCurrentEnterProfileZoneFunc();
+    btLeaveProfileZoneFunc* const bullet_leave = btGetCurrentLeaveProfileZoneFunc();
+    if (o.bullet_zones) {
+      g_zones = ZoneTimes{};
+      btSetCustomEnterProfileZoneFunc(enterZone);
+      btSetCustomLeaveProfileZoneFunc(leaveZone);
+    }
     const StageTimes before = inst->flock().stageTimes();
     const auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < o.steps; ++i) world.stepSimulation(dt, 1, dt);
     const double total = elapsed(start);
+    if (o.bullet_zones) {
+      btSetCustomEnterProfileZoneFunc(bullet_enter);
+      btSetCustomLeaveProfileZoneFunc(bullet_leave);
+    }
     const StageTimes& after = inst->flock().stageTimes();
     const double per = 1e3 / o.steps;
     const double neighbours = per * (after.neighbours - before.neighbours);
@@ -125,6 +167,13 @@ int runBench(const BenchOptions& o) {
     const double peak = peakMegabytes();
     std::printf("%8s %7s %7d %9.2f %9.2f %11.2f %11.2f %9.2f %8.2f %13.3g %9.0f\n", model.c_str(),
                 layout.c_str(), n, step, bullet, neighbours, perception, flight, other, rate, peak);
+    if (o.bullet_zones) {
+      std::printf("    Bullet zones, ms per step (the flock's pre-tick work is inside "
+                  "internalSingleStepSimulation, not in a zone):\n");
+      for (const auto& [zone, t] : g_zones.total) {
+        std::printf("      %-40s %8.3f\n", zone.c_str(), 1e3 * t / o.steps);
+      }
+    }
     std::fflush(stdout);
     if (csv) {
       csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin << ','

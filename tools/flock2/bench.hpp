@@ -16,6 +16,7 @@ struct BenchOptions {
   double dbvt_margin = 0.5;  ///< Bullet's gDbvtMargin [m] (flock2 run's default; 0.05 is Bullet's)
   std::vector<std::string> layouts = {"sparse", "dense"};  ///< spawn densities (see bench.cpp)
   std::vector<std::string> models = {"flock2"};            ///< "flock2" and/or "reynolds"
+  bool bullet_zones = false;  ///< also time Bullet's BT_PROFILE zones and print them per row
 };
 
 /// Runs the benchmark and prints a table. Returns the exit code.

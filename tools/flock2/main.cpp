@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
                    "and/or dense (~150)")
       ->check(CLI::IsMember({"sparse", "dense"}))
       ->capture_default_str();
+  bench_cmd->add_flag("--bullet-zones", bench.bullet_zones,
+                      "Also print Bullet's own stages (its BT_PROFILE zones), ms per step");
   bench_cmd->add_option("--models", bench.models, "flock2 and/or reynolds")
       ->check(CLI::IsMember({"flock2", "reynolds"}))
       ->capture_default_str();

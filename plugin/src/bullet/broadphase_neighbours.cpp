@@ -315,21 +315,24 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s,
       const std::int32_t i = bird(k);
       // With a cap, first the bird's own smaller radius: if it sees `cap` birds there, those
       // include its k nearest (cap >= k) and n_i >= cap, so the result is the full search's.
-      // The radius shrinks after a success and grows after a miss (deterministic per bird).
       float& first = first_radius_[i];
       if (cap > 0 && first < full) {
         const int visible = scanBlock(s, i, first, scratch, out);
-        const bool done = visible >= cap;
-        first = done ? std::max(0.2f * float(full), 0.95f * first)
-                     : std::min(float(full), 1.25f * first);
-        if (done) {
+        if (visible >= cap) {
           out.visible[i] = cap;
+          first = std::max(0.2f * float(full), 0.99f * first);  // follows a rising density
           continue;
         }
       }
       const int visible = scanBlock(s, i, full, scratch, out);
       out.visible[i] = cap > 0 ? std::min(visible, cap) : visible;
-      if (cap > 0 && visible >= cap) first = std::max(0.2f * float(full), 0.95f * first);
+      // The next first radius, from the density the full pass saw: where it expects 1.3 cap
+      // birds (a margin against a miss), if that is well inside R; otherwise none.
+      if (cap > 0) {
+        const double expected = visible > 0 ? full * std::cbrt(1.3 * cap / visible) : full;
+        first = float(std::max(0.2 * full, std::min(full, expected)));
+        if (first > 0.9 * full) first = float(full);
+      }
     }
   }
 }

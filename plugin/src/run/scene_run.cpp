@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "flock2/bullet/parallel_world.hpp"
 #include "flock2/analysis/energy.hpp"
 #include "flock2/analysis/spectrum.hpp"
 #include "flock2/io/csv_writer.hpp"
@@ -110,7 +111,8 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+  ParallelDynamicsWorld world(&dispatcher, &broadphase, &solver, &config,
+                              std::max(1, options.threads));
   world.setGravity(btVector3(0, btScalar(-scene.flight.gravity), 0));  // birds apply their own
   std::unique_ptr<SceneInstance> instance = addSceneToWorld(world, scene, options.threads);
   Flock& flock = instance->flock();
