@@ -3,12 +3,15 @@
 #include <btBulletDynamicsCommon.h>
 #include <omp.h>
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +53,28 @@ heading_spread = 360.0
 size = [)" + std::to_string(side) + ", " + std::to_string(height) + ", " + std::to_string(side) +
                            "]\ncount = " + std::to_string(birds) + "\n";
   return parseScene(text, "bench");
+}
+
+// Bytes Bullet holds: every Bullet allocation (bodies, proxies, tree nodes, pair caches, solver
+// pools) goes through btAlignedAlloc, which the bench routes here to count them.
+std::atomic<long long> g_bullet_bytes{0};
+
+void* countedAlloc(size_t size) {
+  void* p = std::malloc(size);
+  if (p != nullptr) g_bullet_bytes += (long long)malloc_usable_size(p);
+  return p;
+}
+
+void countedFree(void* p) {
+  if (p == nullptr) return;
+  g_bullet_bytes -= (long long)malloc_usable_size(p);
+  std::free(p);
+}
+
+// Heap bytes in use outside Bullet: everything malloc holds minus what Bullet allocated.
+long long heapOutsideBullet() {
+  const struct mallinfo2 m = mallinfo2();
+  return (long long)(m.uordblks + m.hblkhd) - g_bullet_bytes.load();
 }
 
 // Peak resident memory of the process so far [MB].
@@ -102,15 +127,16 @@ double elapsed(std::chrono::steady_clock::time_point since) {
 }  // namespace
 
 int runBench(const BenchOptions& o) {
+  btAlignedAllocSetCustom(countedAlloc, countedFree);
   const int threads = o.threads > 0 ? o.threads : omp_get_num_procs();
   gDbvtMargin = btScalar(o.dbvt_margin);
   const std::string cpu = cpuModel();
   std::printf("flock2 bench %s: %d settle + %d timed steps at dt 5 ms, %d threads, dbvt margin "
               "%.2f m, %s\n",
               kVersion, o.settle_steps, o.steps, threads, double(gDbvtMargin), cpu.c_str());
-  std::printf("%8s %7s %7s %9s %9s %11s %11s %9s %8s %13s %9s\n", "model", "layout", "birds",
-              "ms/step", "bullet", "neighbours", "perception", "flight", "other", "bird-steps/s",
-              "peak MB");
+  std::printf("%8s %7s %7s %9s %9s %11s %11s %9s %8s %13s %9s %9s\n", "model", "layout",
+              "birds", "ms/step", "bullet", "neighbours", "perception", "flight", "other",
+              "bird-steps/s", "peak MB", "B/bird");
   std::ofstream csv;
   if (!o.csv.empty()) {
     const bool fresh = !std::filesystem::exists(o.csv);
@@ -122,7 +148,7 @@ int runBench(const BenchOptions& o) {
     if (fresh) {
       csv << "date,version,cpu,threads,dbvt_margin_m,model,layout,birds,settle_steps,steps,"
              "ms_per_step,bullet_ms,neighbours_ms,perception_ms,flight_ms,other_ms,"
-             "bird_steps_per_s,peak_rss_mb\n";
+             "bird_steps_per_s,peak_rss_mb,heap_outside_bullet_bytes_per_bird\n";
     }
   }
   char date[32];
@@ -132,6 +158,7 @@ int runBench(const BenchOptions& o) {
   for (const std::string& layout : o.layouts)
   for (int n : o.birds) {
     const Scene scene = benchScene(n, layout, model);
+    const long long heap_before = heapOutsideBullet();
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher(&config);
     btDbvtBroadphase broadphase;
@@ -165,8 +192,11 @@ int runBench(const BenchOptions& o) {
     const double bullet = step - neighbours - perception - flight - other;
     const double rate = double(n) * o.steps / total;
     const double peak = peakMegabytes();
-    std::printf("%8s %7s %7d %9.2f %9.2f %11.2f %11.2f %9.2f %8.2f %13.3g %9.0f\n", model.c_str(),
-                layout.c_str(), n, step, bullet, neighbours, perception, flight, other, rate, peak);
+    // The flock's, the search's and the perception's arrays, grown in set-up and settling.
+    const double per_bird = double(heapOutsideBullet() - heap_before) / n;
+    std::printf("%8s %7s %7d %9.2f %9.2f %11.2f %11.2f %9.2f %8.2f %13.3g %9.0f %9.0f\n",
+                model.c_str(), layout.c_str(), n, step, bullet, neighbours, perception, flight,
+                other, rate, peak, per_bird);
     if (o.bullet_zones) {
       std::printf("    Bullet zones, ms per step (the flock's pre-tick work is inside "
                   "internalSingleStepSimulation, not in a zone):\n");
@@ -180,7 +210,7 @@ int runBench(const BenchOptions& o) {
           << model << ',' << layout << ',' << n << ','
           << o.settle_steps << ',' << o.steps << ',' << step << ',' << bullet << ','
           << neighbours << ',' << perception << ',' << flight << ',' << other << ',' << rate
-          << ',' << peak << '\n';
+          << ',' << peak << ',' << per_bird << '\n';
     }
   }
   return 0;

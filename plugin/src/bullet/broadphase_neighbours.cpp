@@ -180,6 +180,7 @@ void BroadphaseNeighbourSearch::gatherBlock(const FlockSnapshot& s, const Vec3& 
     v->resize(n);
   }
   scratch.bird.resize(n);
+  scratch.scanned_bird.resize(n);
   scratch.within.resize(n);
   scratch.fill.assign(scratch.cell_start.begin(), scratch.cell_start.end() - 1);
   for (std::size_t m = 0; m < n; ++m) {
@@ -220,8 +221,6 @@ int BroadphaseNeighbourSearch::scanBlock(const FlockSnapshot& s, std::int32_t i,
   const double lx = box_.lengthX(), lz = box_.lengthZ();
   const double hx = box_.wrap_x ? 0.5 * lx : INFINITY, hz = box_.wrap_z ? 0.5 * lz : INFINITY;
   std::size_t scanned = 0;
-  std::int32_t* row_start = scratch.row_start.data();
-  int rows = 0;
   for (int cy = from[1]; cy <= to[1]; ++cy) {
     for (int cz = from[2]; cz <= to[2]; ++cz) {
       const std::size_t row = std::size_t(cy * scratch.dims[2] + cz) * scratch.dims[0];
@@ -232,8 +231,9 @@ int BroadphaseNeighbourSearch::scanBlock(const FlockSnapshot& s, std::int32_t i,
                     &scratch.sx[begin], &scratch.sz[begin], p.x(), p.y(), p.z(), lx, hx, lz, hz,
                     &scratch.dx[scanned], &scratch.dy[scanned], &scratch.dz[scanned],
                     &scratch.d2[scanned]);
-      row_start[rows++] = std::int32_t(begin) - std::int32_t(scanned);  // offset back to packed
-      scratch.row_end[std::size_t(rows - 1)] = std::int32_t(scanned + (end - begin));
+      std::copy(scratch.bird.begin() + std::ptrdiff_t(begin),
+                scratch.bird.begin() + std::ptrdiff_t(end),
+                scratch.scanned_bird.begin() + std::ptrdiff_t(scanned));
       scanned += end - begin;
     }
   }
@@ -250,11 +250,9 @@ int BroadphaseNeighbourSearch::scanBlock(const FlockSnapshot& s, std::int32_t i,
   std::array<double, kMaxNeighbours> dist2;
   int count = 0;
   int visible = 0;
-  int row = 0;
   for (std::size_t w = 0; w < inside; ++w) {
     const std::size_t m = std::size_t(within[w]);
-    while (std::size_t(scratch.row_end[std::size_t(row)]) <= m) ++row;
-    const std::int32_t j = scratch.bird[std::size_t(std::int32_t(m) + row_start[row])];
+    const std::int32_t j = scratch.scanned_bird[m];
     if (j == i) continue;
     const Vec3 d(scratch.dx[m], scratch.dy[m], scratch.dz[m]);
     if (!isVisible(forward, d, d2[m], radius2, cos_half_fov_)) continue;
@@ -294,15 +292,9 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s,
   const int cap = params_.count_cap;
   const double full = params_.radius;
   const double slack = kAabbSlackBase + kAabbSlackSpeed * dt;
-  // Rows of cells a +-R box meets, at most.
-  const std::size_t max_rows = std::size_t(std::pow(std::floor(2 * full / cell_ + 1e-9) + 2, 2));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (std::int64_t b = 0; b < blocks; ++b) {
     Scratch& scratch = scratch_[omp_get_thread_num()];
-    if (scratch.row_start.size() < max_rows) {
-      scratch.row_start.resize(max_rows);
-      scratch.row_end.resize(max_rows);
-    }
     const std::int32_t begin = block_start_[b], end = block_start_[b + 1];
     const auto bird = [&](std::int32_t k) { return std::int32_t(keys_[k] & 0xffffffffu); };
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);

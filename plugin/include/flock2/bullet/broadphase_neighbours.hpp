@@ -68,7 +68,7 @@ class BroadphaseNeighbourSearch {
     std::vector<std::int32_t> bird;          // packed candidate birds
     std::vector<double> dx, dy, dz, d2;      // one bird's displacements to them [m], [m^2]
     std::vector<std::int32_t> within;        // which of those are within the radius
-    std::vector<std::int32_t> row_start, row_end;  // the rows of cells one bird scans
+    std::vector<std::int32_t> scanned_bird;  // the birds one bird scans, packed like dx
   };
 
   // Queries the broadphase around [lo, hi] grown by R (and its periodic images) and bins the
