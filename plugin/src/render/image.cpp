@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 namespace flock2 {
 namespace {
@@ -13,6 +14,14 @@ struct FileCloser {
 };
 
 }  // namespace
+
+void checkImageSize(int width, int height) {
+  if (width < 1 || height < 1 || width > kMaxImageEdge || height > kMaxImageEdge) {
+    throw RenderError("impossible image size " + std::to_string(width) + "x" +
+                      std::to_string(height) + " (each side must be 1 to " +
+                      std::to_string(kMaxImageEdge) + " pixels)");
+  }
+}
 
 void writePng(const std::filesystem::path& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||

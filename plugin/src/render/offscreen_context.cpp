@@ -2,20 +2,12 @@
 
 #include <GL/osmesa.h>
 
-#include <string>
-
 #include "flock2/render/image.hpp"
 
 namespace flock2 {
 
-// Largest image edge we ask Mesa for [pixels] (OSMesa's own limit is 16384).
-constexpr int kMaxEdge = 16384;
-
 OffscreenContext::OffscreenContext(int width, int height) : width_(width), height_(height) {
-  if (width < 1 || height < 1 || width > kMaxEdge || height > kMaxEdge) {
-    throw RenderError("impossible image size " + std::to_string(width) + "x" +
-                      std::to_string(height) + " (each side must be 1 to 16384 pixels)");
-  }
+  checkImageSize(width, height);
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,

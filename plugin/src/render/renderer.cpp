@@ -140,10 +140,7 @@ struct Renderer::Gpu {
 
 Renderer::Renderer(int width, int height, int samples)
     : gpu_(std::make_unique<Gpu>()), width_(width), height_(height) {
-  if (width < 1 || height < 1 || width > 16384 || height > 16384) {
-    throw RenderError("impossible image size " + std::to_string(width) + "x" +
-                      std::to_string(height) + " (each side must be 1 to 16384 pixels)");
-  }
+  checkImageSize(width, height);
   const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   int major = 0, minor = 0;
   if (!version || std::sscanf(version, "%d.%d", &major, &minor) != 2 || major * 10 + minor < 33) {

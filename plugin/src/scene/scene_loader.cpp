@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "flock2/flight/flight_model.hpp"
+#include "flock2/render/image.hpp"
 #include "flock2/version.hpp"
 #include "flock2/world/triangle_mesh.hpp"
 
@@ -523,8 +524,8 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
 }
 
 void readRender(TableReader& r, RenderSettings& v, const Context& ctx) {
-  r.integer("width", v.width, 16, 16384, " pixels");
-  r.integer("height", v.height, 16, 16384, " pixels");
+  r.integer("width", v.width, 16, kMaxImageEdge, " pixels");
+  r.integer("height", v.height, 16, kMaxImageEdge, " pixels");
   r.number("fps", v.fps, {0, 1000, true, false}, " frames per simulated second");
   r.integer("samples", v.samples, 0, 16, " per pixel");
   r.choice("look", v.look, {"mesh", "dart"});

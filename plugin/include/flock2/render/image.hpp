@@ -15,6 +15,13 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Largest image edge the renderer and the off-screen context accept [pixels] (OSMesa's own
+/// limit, MAX_WIDTH/MAX_HEIGHT in Mesa 22).
+constexpr int kMaxImageEdge = 16384;
+
+/// Throws RenderError naming the size unless both sides are 1..kMaxImageEdge pixels.
+void checkImageSize(int width, int height);
+
 /// 8-bit RGB pixels, row 0 at the top.
 struct Image {
   int width = 0;
