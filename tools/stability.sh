@@ -5,7 +5,7 @@
 # state finite (flock2 stops with exit code 1 and names the bird otherwise) and how far the birds
 # went: lowest and highest bird over the run against the ground and the ceiling.
 #   ./tools/stability.sh [--duration S] [--birds N] [--out DIR]
-# --duration and --birds shorten the runs (the full ones take about 20 h and 4 h on 2 cores).
+# --duration and --birds shorten the runs (the full ones take about 11-14 h and 1.4 h on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 duration="" birds="" out="out/stability"
@@ -25,11 +25,15 @@ for name in stability-20k stability-extreme; do
   [ -n "$duration" ] && sets+=("simulation.duration=$duration")
   [ -n "$birds" ] && sets+=("flock.0.count=$birds")
   dir="$out/$name"
+  rm -rf "$dir"  # this tool's own output folder: no stale series from an earlier run
   start=$(date +%s)
   rc=0
   ./build/tools/flock2 run "scenes/$name.toml" --out "$dir" --quiet ${sets[@]:+--set "${sets[@]}"} \
     >"$out-$name.log" 2>&1 || rc=$?
   wall=$(( $(date +%s) - start ))
+  if [ ! -f "$dir/series.csv" ]; then
+    echo "$name: exit $rc before any output:"; tail -3 "$out-$name.log"; status=1; continue
+  fi
   # Lowest and highest bird over every series row; the last simulated time reached.
   read -r t_end low high < <(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { t = $1; lo = (NR == 2 || $c["min_height_m"] < lo) ? $c["min_height_m"] : lo;
@@ -39,6 +43,16 @@ for name in stability-20k stability-extreme; do
   finished=no; [ "$rc" -eq 0 ] && [ -f "$dir/summary.csv" ] && finished=yes
   echo "$name: exit $rc, finished $finished, simulated ${t_end} s in ${wall} s wall;" \
        "lowest bird ${low} m (ground 0), highest ${high} m (ceiling 150), inside the world: $inside"
+  # Lowest, mean and highest bird against time, with the ground and the ceiling.
+  gnuplot -e "set terminal pngcairo size 900,420; set output '$out/$name-heights.png';
+    set datafile separator ','; set key autotitle columnhead outside right;
+    set title '$name: bird heights over the run'; set xlabel 'simulated time [s]';
+    set ylabel 'height [m]'; set yrange [-5:155];
+    plot '$dir/series.csv' using 1:'min_height_m' with lines title 'lowest',
+         '' using 1:'mean_height_m' with lines title 'mean',
+         '' using 1:'max_height_m' with lines title 'highest',
+         0 with lines dashtype 2 lc 'black' title 'ground', 150 with lines dashtype 2 lc 'black' title 'ceiling'" \
+    2>/dev/null && echo "$name: plot $out/$name-heights.png"
   [ "$finished" = yes ] && [ "$inside" = yes ] || status=1
   [ "$rc" -eq 0 ] || tail -3 "$out-$name.log"
 done
