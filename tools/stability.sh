@@ -9,6 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 duration="" birds="" out="out/stability"
+# Both scenes' [world]: ground at y = 0 m, ceiling at y = 150 m.
+ground=0 ceiling=150
 while [ $# -gt 0 ]; do
   case "$1" in
     --duration) duration="$2"; shift 2 ;;
@@ -39,10 +41,11 @@ for name in stability-20k stability-extreme; do
     { t = $1; lo = (NR == 2 || $c["min_height_m"] < lo) ? $c["min_height_m"] : lo;
       hi = (NR == 2 || $c["max_height_m"] > hi) ? $c["max_height_m"] : hi }
     END { print t, lo, hi }' "$dir/series.csv")
-  inside=$(awk -v lo="$low" -v hi="$high" 'BEGIN { print (lo >= 0 && hi <= 150) ? "yes" : "no" }')
+  inside=$(awk -v lo="$low" -v hi="$high" -v g="$ground" -v c="$ceiling" \
+    'BEGIN { print (lo >= g && hi <= c) ? "yes" : "no" }')
   finished=no; [ "$rc" -eq 0 ] && [ -f "$dir/summary.csv" ] && finished=yes
   echo "$name: exit $rc, finished $finished, simulated ${t_end} s in ${wall} s wall;" \
-       "lowest bird ${low} m (ground 0), highest ${high} m (ceiling 150), inside the world: $inside"
+       "lowest bird ${low} m (ground $ground), highest ${high} m (ceiling $ceiling), inside the world: $inside"
   # Lowest, mean and highest bird against time, with the ground and the ceiling.
   gnuplot -e "set terminal pngcairo size 900,420; set output '$out/$name-heights.png';
     set datafile separator ','; set key autotitle columnhead outside right;
@@ -51,8 +54,9 @@ for name in stability-20k stability-extreme; do
     plot '$dir/series.csv' using 1:'min_height_m' with lines title 'lowest',
          '' using 1:'mean_height_m' with lines title 'mean',
          '' using 1:'max_height_m' with lines title 'highest',
-         0 with lines dashtype 2 lc 'black' title 'ground', 150 with lines dashtype 2 lc 'black' title 'ceiling'" \
-    2>/dev/null && echo "$name: plot $out/$name-heights.png"
+         $ground with lines dashtype 2 lc 'black' title 'ground',
+         $ceiling with lines dashtype 2 lc 'black' title 'ceiling'" \
+    && echo "$name: plot $out/$name-heights.png" || echo "$name: gnuplot could not draw the plot"
   [ "$finished" = yes ] && [ "$inside" = yes ] || status=1
   [ "$rc" -eq 0 ] || tail -3 "$out-$name.log"
 done

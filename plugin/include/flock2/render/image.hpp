@@ -16,7 +16,7 @@ class RenderError : public std::runtime_error {
 };
 
 /// Largest image edge the renderer and the off-screen context accept [pixels] (OSMesa's own
-/// limit, MAX_WIDTH/MAX_HEIGHT in Mesa 22).
+/// limit is 16384).
 constexpr int kMaxImageEdge = 16384;
 
 /// Throws RenderError naming the size unless both sides are 1..kMaxImageEdge pixels.
