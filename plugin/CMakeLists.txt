@@ -1,4 +1,10 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/flock2/version.hpp @ONLY)
+# The git commit, refreshed at every build (rewritten only when it changes).
+add_custom_target(flock2_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/commit.cpp
+  COMMENT "" VERBATIM)
 
 add_library(flock2
   src/flight/body_state.cpp
@@ -49,7 +55,9 @@ add_library(flock2
   src/render/renderer.cpp
   src/render/body_meshes.cpp
   src/render/scene_renderer.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/commit.cpp
 )
+add_dependencies(flock2 flock2_commit)
 add_library(flock2::flock2 ALIAS flock2)
 target_include_directories(flock2 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

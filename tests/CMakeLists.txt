@@ -45,7 +45,8 @@ gtest_discover_tests(flock2_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.help COMMAND flock2-cli --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "Usage")
 add_test(NAME cli.version COMMAND flock2-cli --version)
-set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "flock2 ${PROJECT_VERSION}")
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION
+  "flock2 ${PROJECT_VERSION} \\(commit [0-9a-f]+(-dirty)?|unknown\\)")
 add_test(NAME cli.demo COMMAND flock2-cli demo --duration 3)
 set_tests_properties(cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "bank")
 
@@ -106,7 +107,12 @@ foreach(case
     "set_unknown_key|run;scenes/quick.toml;--set;social.boundry=1"
     "set_wrong_type|run;scenes/quick.toml;--set;social.fov=wide"
     "scene_is_folder|run;scenes"
-    "unwritable_out|run;scenes/quick.toml;--out;/proc/flock2-out")
+    "unwritable_out|run;scenes/quick.toml;--out;/proc/flock2-out"
+    "threads_zero|run;scenes/quick.toml;--threads;0"
+    "render_threads_zero|render;scenes/quick.toml;--threads;0"
+    "render_size|render;scenes/quick.toml;--size;20000x100"
+    "scene_after_set|run;--set;social.boundary=0.4;scenes/quick.toml"
+    "check_bad_scene|check;scenes/quick.toml;--set;social.fov=400")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(REMOVE_AT parts 0)
@@ -116,6 +122,32 @@ foreach(case
   set_tests_properties(cli.exit2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "exit 2: error: ")
 endforeach()
 
+# ... and each names what was typed and the fix.
+foreach(case
+    "threads_zero|error: --threads: expected a thread count from 1 to 1024, got 0 \\(leave --threads out to use all cores\\)"
+    "render_threads_zero|error: --threads: expected a thread count from 1 to 1024, got 0"
+    "render_size|error: --size 20000x100: \\[render\\] width: expected an integer in \\[16, [0-9]+\\] pixels, got 20000"
+    "scene_after_set|error: --set took \"scenes/quick.toml\" as an override \\(it has no '='\\), so no scene was given; put the scene file before --set")
+  string(FIND "${case}" "|" bar)
+  string(SUBSTRING "${case}" 0 ${bar} name)
+  math(EXPR from "${bar} + 1")
+  string(SUBSTRING "${case}" ${from} -1 regex)
+  set_tests_properties(cli.exit2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "exit 2: ${regex}")
+endforeach()
+# A settle time longer than a --set duration is moved to half the run, with a notice.
+add_test(NAME cli.short_run_settle_time COMMAND ${CMAKE_COMMAND} -DFLOCK2=$<TARGET_FILE:flock2-cli>
+  -DARGS=run,scenes/quick.toml,--quiet,--out,${CMAKE_CURRENT_BINARY_DIR}/run-short,--set,simulation.duration=0.4,flock.0.count=50
+  -DWORKDIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run/check_exit.cmake)
+set_tests_properties(cli.short_run_settle_time PROPERTIES PASS_REGULAR_EXPRESSION
+  "exit 0: warning: --set simulation.duration=0.4: shorter than the scene's settle_time \\(5.0 s, scenes/quick.toml:[0-9]+:[0-9]+\\); settle_time 0.2 s \\(half the run\\) is used")
+# A run into an earlier run's folder removes that run's files only, and says what to look at.
+add_test(NAME cli.out_folder_holds_one_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_out_folder.sh
+  $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/out-folder)
+set_tests_properties(cli.out_folder_holds_one_run PROPERTIES PASS_REGULAR_EXPRESSION "out folder holds one run")
+# flock2 check: the resolved scene, the files, the estimate; a bad scene; a still of the spawn.
+add_test(NAME cli.check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_check.sh
+  $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/check)
+set_tests_properties(cli.check PROPERTIES PASS_REGULAR_EXPRESSION "check complete")
 # SIGINT / SIGTERM mid-run: exit non-zero with a message, every file closed and parseable.
 add_test(NAME cli.interrupted_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/check_interrupt.sh
   $<TARGET_FILE:flock2-cli> ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupted)
@@ -149,4 +181,4 @@ set_tests_properties(cli.render_still PROPERTIES PASS_REGULAR_EXPRESSION "still:
 add_test(NAME cli.render_bad_size COMMAND flock2-cli render ${PROJECT_SOURCE_DIR}/scenes/quick.toml
   --size 99999x10)
 set_tests_properties(cli.render_bad_size PROPERTIES PASS_REGULAR_EXPRESSION
-  "render.width: \\[render\\] width: expected an integer in \\[16, 16384\\] pixels, got 99999")
+  "error: --size 99999x10: \\[render\\] width: expected an integer in \\[16, 16384\\] pixels, got 99999")

@@ -607,8 +607,8 @@ def readme_text(specs):
         "## License",
         "",
         "These meshes are authored by the flock2 project (generated from the project's own",
-        "script, no third-party models or code) and are distributed under the same terms as",
-        "the rest of the project.",
+        "script, no third-party models or code) and are distributed under the MIT licence of",
+        "the rest of the project (`LICENSE` at the repository root).",
         "",
     ])
 

@@ -49,7 +49,9 @@ void checkSceneInput(const std::uint8_t* data, std::size_t size) {
     const Scene scene = parseScene(input, "fuzz", overrides);
     const std::string resolved = resolvedSceneToml(scene);
     const Scene again = parseScene(resolved, "fuzz");
-    if (resolvedSceneToml(again) != resolved) {
+    // The header comments name the --set overrides, which the reloaded scene no longer has.
+    auto body = [](const std::string& text) { return text.substr(text.find("\n[simulation]")); };
+    if (body(resolvedSceneToml(again)) != body(resolved)) {
       std::fprintf(stderr, "round trip changed the scene:\n%s\n", resolved.c_str());
       std::abort();
     }

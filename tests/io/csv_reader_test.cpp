@@ -1,4 +1,5 @@
 #include "flock2/io/csv_reader.hpp"
+#include "flock2/io/csv_writer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,28 @@ TEST(CsvReader, ReadsRowsByColumnName) {
   EXPECT_EQ(row[1], -300.0);
   EXPECT_FALSE(csv.next(row));
   fs::remove(p);
+}
+
+TEST(CsvReader, NotMeasuredIsWrittenNAAndReadBackAsNaN) {
+  const fs::path p = write("na", "");
+  {
+    CsvWriter out(p, {"a", "b", "c"});
+    out.row({1.0, std::nan(""), 2.5});
+  }
+  std::ifstream in(p);
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  EXPECT_EQ(line, "1,NA,2.5");
+  CsvReader csv(p);
+  std::vector<double> row;
+  ASSERT_TRUE(csv.next(row));
+  EXPECT_EQ(row[0], 1.0);
+  EXPECT_TRUE(std::isnan(row[1]));
+  EXPECT_EQ(row[2], 2.5);
+  fs::remove(p);
+  // "NA" is a whole field; "NAB" is not a number.
+  EXPECT_NE(errorOf(write("nab", "a,b\n1,NAB\n")).find("not a number"), std::string::npos);
 }
 
 TEST(CsvReader, BadRowsAreNamedWithFileAndLine) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -97,6 +98,44 @@ TEST_F(SceneRunTest, TheResolvedSceneReproducesTheRun) {
   runScene(loadScene(one_ / "scene.toml"), {again, 2, {}});
   EXPECT_EQ(slurp(again / "final_state.csv"), slurp(one_ / "final_state.csv"));
   EXPECT_EQ(slurp(again / "series.csv"), slurp(one_ / "series.csv"));
+}
+
+TEST(SceneRun, SummaryWritesNAForAnalysesThatDidNotRun) {
+  const std::string text = R"(
+[simulation]
+duration = 0.2
+settle_time = 0.1
+[[flock]]
+count = 20
+)";
+  auto summary = [](const fs::path& dir) {
+    std::ifstream in(dir / "summary.csv");
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    std::map<std::string, std::string> fields;
+    std::stringstream hs(header), rs(row);
+    for (std::string h, v; std::getline(hs, h, ',') && std::getline(rs, v, ',');) fields[h] = v;
+    return fields;
+  };
+  const fs::path plain = scratch("summary-plain"), energy = scratch("summary-energy");
+  runScene(parseScene(text, "inline.toml"), {plain, 1, {}});
+  auto f = summary(plain);
+  for (const char* c : {"spectral_events", "event_energy", "low_band_energy", "high_band_energy",
+                        "P_mech_W", "P_turn_W", "induced_turn_W", "obstacle_collisions",
+                        "catches"}) {
+    EXPECT_EQ(f[c], "NA") << c;
+  }
+  EXPECT_EQ(f["birds"], "20");
+  EXPECT_NE(f["polarization"], "NA");
+  // Asked for, the powers are measured numbers.
+  runScene(parseScene(text, "inline.toml", std::vector<std::string>{"output.energy=true"}),
+           {energy, 1, {}});
+  f = summary(energy);
+  EXPECT_GT(std::stod(f["P_mech_W"]), 0.0);
+  EXPECT_EQ(f["spectral_events"], "NA");
+  fs::remove_all(plain);
+  fs::remove_all(energy);
 }
 
 TEST(SceneRun, ResultsDoNotDependOnTheBroadphaseMargin) {

@@ -1,6 +1,7 @@
 // Every kind of bad scene fails before anything runs, naming file:line:column, the key and what
 // was expected (issue 3, deliverables 3 and 6).
 #include "flock2/scene/scene_loader.hpp"
+#include "flock2/version.hpp"
 
 #include <gtest/gtest.h>
 
@@ -192,9 +193,55 @@ TEST(SceneLoader, ResolvedSceneReadsBackIdentically) {
   const std::string text = resolvedSceneToml(s);
   const Scene back = parseScene(text, "resolved.toml");
   const std::string again = resolvedSceneToml(back);
-  EXPECT_EQ(again.substr(again.find('\n')), text.substr(text.find('\n')));
+  EXPECT_EQ(again.substr(again.find("[simulation]")), text.substr(text.find("[simulation]")));
   EXPECT_EQ(back.field_of_view_deg, 291.3);
   EXPECT_EQ(back.flight.thrust, 0.1);
+  // The header names the commit and every --set, so a folder tells how it was made.
+  EXPECT_NE(text.find(std::string("(commit ") + commitId() + ")"), std::string::npos);
+  EXPECT_NE(text.find("#   --set social.fov=291.3\n#   --set flight.thrust=0.1\n"),
+            std::string::npos);
+}
+
+TEST(SceneLoader, AShortRunFromTheCommandLineMovesTheSettleTimeAndSaysSo) {
+  const std::string scene = "[simulation]\nduration = 20\nsettle_time = 5\n[[flock]]\n";
+  // --set simulation.duration=2 below the file's settle time: half the run, with a warning.
+  const Scene s = parseScene(scene, "test.toml", std::vector<std::string>{"simulation.duration=2"});
+  EXPECT_EQ(s.simulation.settle_time, 1.0);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0],
+            "--set simulation.duration=2.0: shorter than the scene's settle_time (5.0 s, "
+            "test.toml:3:15); settle_time 1.0 s (half the run) is used; --set "
+            "simulation.settle_time=... to choose");
+  // Both given by --set, or both in the file: an error naming the fix.
+  EXPECT_EQ(failure(scene, {"simulation.duration=2", "simulation.settle_time=3"}),
+            "--set simulation.settle_time: [simulation] settle_time: must be shorter than "
+            "duration (2.0 s, --set simulation.duration); lower settle_time or raise duration "
+            "(e.g. --set simulation.settle_time=1.0)");
+  EXPECT_NE(failure("[simulation]\nduration = 1\nsettle_time = 2\n[[flock]]\n")
+                .find("test.toml:3:15: [simulation] settle_time: must be shorter than duration "
+                      "(1.0 s, test.toml:2:12)"),
+            std::string::npos);
+  // A run that needs no change has no warning.
+  EXPECT_TRUE(parseScene(scene, "test.toml", std::vector<std::string>{"simulation.duration=6"})
+                  .warnings.empty());
+}
+
+TEST(SceneLoader, AnAngleThatLooksLikeRadiansIsAcceptedWithAWarning) {
+  const Scene s = parseScene(std::string(kMinimal) + "[social]\nfov = 5.06\n", "test.toml");
+  EXPECT_EQ(s.field_of_view_deg, 5.06);  // accepted as written: a narrow cone is legal
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0],
+            "test.toml:9:7: [social] fov: 5.06 degrees is less than 2 pi; angles are in degrees "
+            "here (the default is 290.0); if you meant 5.06 rad, write 289.9");
+  // Plausible degrees, and keys whose default is small, are not warned about.
+  EXPECT_TRUE(parseScene(std::string(kMinimal) + "[social]\nfov = 120\n", "t.toml").warnings.empty());
+  EXPECT_TRUE(parseScene(std::string(kMinimal).replace(std::string(kMinimal).find("count"), 0,
+                                                       "heading = 3\n"),
+                         "t.toml")
+                  .warnings.empty());
+  EXPECT_EQ(parseScene(kMinimal, "t.toml", std::vector<std::string>{"avoidance.ray_angle=0.4"})
+                .warnings.size(),
+            1u);
 }
 
 TEST(SceneLoader, TheProjectsScenesLoad) {

@@ -7,6 +7,8 @@
 
 #include "analyze_command.hpp"
 #include "bench.hpp"
+#include "check_command.hpp"
+#include "cli_checks.hpp"
 #include "demo.hpp"
 #include "energy_command.hpp"
 #include "flock2/version.hpp"
@@ -17,44 +19,45 @@
 int main(int argc, char** argv) {
   CLI::App app{"flock2: the Flock2 orientation-based flocking model (Hoetzlein 2024) on Bullet"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", std::string("flock2 ") + flock2::kVersion);
+  app.set_version_flag("--version", std::string("flock2 ") + flock2::kVersion + " (commit " +
+                                        flock2::commitId() + ")");
 
   flock2::cli::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand("demo",
                                           "Fly a few birds through scripted turns and "
                                           "print speed, height, bank and power");
   demo_cmd->add_option("--duration", demo.duration, "Simulated time [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   demo_cmd->add_option("--dt", demo.dt, "Substep length [s]")
       ->check(CLI::Range(1e-4, 0.05))
       ->capture_default_str();
   demo_cmd->add_option("--every", demo.every, "Table row interval [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
 
   flock2::cli::RunCommandOptions run;
   CLI::App* run_cmd = app.add_subcommand("run",
                                          "Run a scene headless and write its time series, "
                                          "final state and resolved scene");
-  run_cmd->add_option("scene", run.scene, "Scene file (TOML)")->required();
+  run_cmd->add_option("scene", run.scene, "Scene file (TOML)");
   run_cmd
       ->add_option("--set", run.sets,
                    "Override a scene key, e.g. --set social.boundary=0 --set flock.0.count=500")
       ->take_all();
   run_cmd->add_option("--seed", run.seed, "Random seed (overrides [simulation] seed)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(flock2::cli::nonNegativeNumber());
   run_cmd->add_option("--out", run.out, "Output folder (default out/<scene name>)");
   run_cmd
       ->add_option("--threads", run.threads,
                    "Threads (default: all cores); outputs do not "
                    "depend on it")
-      ->check(CLI::PositiveNumber);
+      ->check(flock2::cli::threadCount());
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
   run_cmd
       ->add_option("--dbvt-margin", run.dbvt_margin,
                    "Bullet's gDbvtMargin [m]; results do not depend on it")
-      ->check(CLI::NonNegativeNumber)
+      ->check(flock2::cli::nonNegativeNumber())
       ->capture_default_str();
 
   flock2::cli::BenchOptions bench;
@@ -64,23 +67,28 @@ int main(int argc, char** argv) {
       "render",
       "Run a scene and render it off-screen (OSMesa): numbered PNG frames and an MP4 "
       "(with ffmpeg), or one still with --frame");
-  render_cmd->add_option("scene", render.scene, "Scene file (TOML)")->required();
+  render_cmd->add_option("scene", render.scene, "Scene file (TOML)");
   render_cmd->add_option("--out", render.out, "Output folder (default out/<scene name>)");
   render_cmd
       ->add_option("--fps", render.fps, "Frames per simulated second (default [render] fps, 25)")
-      ->check(CLI::PositiveNumber);
+      ->check(flock2::cli::positiveNumber());
   render_cmd->add_option("--size", render.size,
                          "Image size WIDTHxHEIGHT (default [render], 1280x720)");
-  render_cmd->add_option("--frame", render.frame,
-                         "Run to this time [s] and write one still.png instead");
+  render_cmd
+      ->add_option("--frame", render.frame,
+                   "Run to this time [s] and write one still.png instead (0: the spawn)")
+      ->check(flock2::cli::nonNegativeNumber());
   render_cmd->add_option("--camera", render.camera,
                          "fixed, orbit or follow (default [render] camera)");
   render_cmd->add_option("--colour", render.colour,
                          "plain, boundary, acceleration or reacting (default [render] colour)");
   render_cmd->add_option("--look", render.look, "mesh or dart (default [render] look)");
-  render_cmd->add_option("--set", render.sets, "Override scene keys: key.path=value ...");
-  render_cmd->add_option("--seed", render.seed, "Random seed (overrides [simulation] seed)");
-  render_cmd->add_option("--threads", render.threads, "Threads (default: all cores)");
+  render_cmd->add_option("--set", render.sets, "Override scene keys: key.path=value ...")
+      ->take_all();
+  render_cmd->add_option("--seed", render.seed, "Random seed (overrides [simulation] seed)")
+      ->check(flock2::cli::nonNegativeNumber());
+  render_cmd->add_option("--threads", render.threads, "Threads (default: all cores)")
+      ->check(flock2::cli::threadCount());
   render_cmd->add_flag("--quiet", render.quiet, "No progress line");
 
   CLI::App* bench_cmd = app.add_subcommand("bench",
@@ -88,18 +96,18 @@ int main(int argc, char** argv) {
                                            "bird-steps per second");
   bench_cmd->add_option("--birds", bench.birds, "Flock sizes")->capture_default_str();
   bench_cmd->add_option("--settle-steps", bench.settle_steps, "Steps before timing")
-      ->check(CLI::NonNegativeNumber)
+      ->check(flock2::cli::nonNegativeNumber())
       ->capture_default_str();
   bench_cmd->add_option("--steps", bench.steps, "Timed steps")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   bench_cmd->add_option("--threads", bench.threads, "Threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(flock2::cli::threadCount());
   bench_cmd->add_option("--csv", bench.csv, "Append the results to this CSV file");
   bench_cmd
       ->add_option("--dbvt-margin", bench.dbvt_margin,
                    "Bullet's gDbvtMargin [m] (Bullet's own is 0.05)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(flock2::cli::nonNegativeNumber())
       ->capture_default_str();
   bench_cmd
       ->add_option("--layouts", bench.layouts,
@@ -123,7 +131,7 @@ int main(int argc, char** argv) {
   energy_cmd->add_option("--out", energy.out, "Output folder")->capture_default_str();
   energy_cmd->add_option("--set", energy.sets, "Override a key in all three scenes")->take_all();
   energy_cmd->add_option("--threads", energy.threads, "Threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(flock2::cli::threadCount());
   energy_cmd->add_flag("--quiet", energy.quiet, "No progress lines");
 
   flock2::cli::WavesOptions waves;
@@ -136,7 +144,7 @@ int main(int argc, char** argv) {
   waves_cmd->add_option("--out", waves.out, "Output folder")->capture_default_str();
   waves_cmd->add_option("--set", waves.sets, "Override a key in both scenes")->take_all();
   waves_cmd->add_option("--threads", waves.threads, "Threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(flock2::cli::threadCount());
   waves_cmd->add_flag("--quiet", waves.quiet, "No progress lines");
 
   flock2::cli::SweepOptions sweep;
@@ -144,19 +152,41 @@ int main(int argc, char** argv) {
       "sweep",
       "Run a scene over a range of one key, each variant its own process (resumable); "
       "collect sweep.csv and a figure per metric");
-  sweep_cmd->add_option("scene", sweep.scene, "Scene file (TOML)")->required();
+  sweep_cmd->add_option("scene", sweep.scene, "Scene file (TOML)");
   sweep_cmd->add_option("--vary", sweep.vary, "key=start:stop:step, e.g. social.fov=90:360:30")
       ->required();
   sweep_cmd->add_option("--repeat", sweep.repeat, "Seeds per value")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   sweep_cmd->add_option("--jobs", sweep.jobs, "Runs at once")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep.out, "Sweep folder (default out/<scene name>-sweep)");
   sweep_cmd->add_option("--set", sweep.sets, "Override a key in every variant")->take_all();
   sweep_cmd->add_flag("--jobs-only", sweep.jobs_only,
                       "Only write jobs.txt (GNU parallel) and slurm.sh (Slurm array)");
+
+  flock2::cli::CheckOptions check;
+  CLI::App* check_cmd = app.add_subcommand(
+      "check",
+      "Validate a scene without running it: the resolved scene, the files a run writes and an "
+      "estimate of its wall time from the benchmark figures");
+  check_cmd->add_option("scene", check.scene, "Scene file (TOML)");
+  check_cmd->add_option("--set", check.sets, "Override a scene key, as for flock2 run")->take_all();
+  check_cmd->add_option("--seed", check.seed, "Random seed (overrides [simulation] seed)")
+      ->check(flock2::cli::nonNegativeNumber());
+  check_cmd->add_option("--out", check.out, "The output folder a run would use");
+  check_cmd
+      ->add_option("--threads", check.threads, "Threads the estimate is for (default: all cores)")
+      ->check(flock2::cli::threadCount());
+  check_cmd->add_flag("--quiet", check.quiet, "Only the summary lines, not the resolved scene");
+  check_cmd
+      ->add_option("--frame", check.frame,
+                   "0: also render a still of the spawn into OUT-spawn/still.png")
+      ->check(flock2::cli::nonNegativeNumber());
+  check_cmd->add_option("--benchmarks", check.benchmarks,
+                        "Benchmark CSV for the estimate (default the repository's "
+                        "benchmarks/results.csv)");
 
   flock2::cli::AnalyzeOptions analyze;
   CLI::App* analyze_cmd = app.add_subcommand(
@@ -168,29 +198,29 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--at", analyze.at, "Snapshot times [s] (default: every --every s)")
       ->take_all();
   analyze_cmd->add_option("--every", analyze.every, "Snapshot interval [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   analyze_cmd->add_option("--from", analyze.from, "Window start [s] (default the settle time)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(flock2::cli::nonNegativeNumber());
   analyze_cmd->add_option("--to", analyze.to, "Window end [s] (default the run's end)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(flock2::cli::nonNegativeNumber());
   analyze_cmd->add_option("--turn", analyze.turn,
                           "Turn window START:END [s] (default: where the flock turns most)");
   analyze_cmd
       ->add_option("--turn-length", analyze.turn_length,
                    "Length of the turn window searched for [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   analyze_cmd
       ->add_option("--min-turn", analyze.min_turn,
                    "A turn of the flock's mean velocity smaller than this is not judged "
                    "[deg]")
-      ->check(CLI::NonNegativeNumber)
+      ->check(flock2::cli::nonNegativeNumber())
       ->capture_default_str();
   analyze_cmd
       ->add_option("--event-min", analyze.event_min,
                    "Splits and merges count parts of at least this many birds")
-      ->check(CLI::PositiveNumber)
+      ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
   analyze_cmd->add_option("--bins", analyze.bins, "Kymograph bins along the long axis")
       ->check(CLI::Range(2, 1000))
@@ -211,6 +241,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (*analyze_cmd) return flock2::cli::runAnalyze(analyze);
+  if (*check_cmd) return flock2::cli::runCheck(check);
   if (*demo_cmd) return flock2::cli::runDemo(demo);
   if (*run_cmd) return flock2::cli::runCommand(run);
   if (*render_cmd) return flock2::cli::runCommand(render);

@@ -10,9 +10,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli_checks.hpp"
 #include "flock2/run/scene_run.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "plots.hpp"
+#include "run_outputs.hpp"
 
 namespace flock2::cli {
 namespace {
@@ -47,8 +49,14 @@ void makeVideo(const std::filesystem::path& dir, double fps) {
 }  // namespace
 
 int runCommand(const RunCommandOptions& o) {
+  if (sceneTakenBySet(o.render ? "render" : "run", o.scene, o.sets)) return 2;
   std::vector<std::string> sets = o.sets;
-  if (o.seed >= 0) sets.push_back("simulation.seed=" + std::to_string(o.seed));
+  // Overrides made from other options, so the loader's messages can name what was typed.
+  std::vector<std::pair<std::string, std::string>> typed;
+  if (o.seed >= 0) {
+    sets.push_back("simulation.seed=" + std::to_string(o.seed));
+    typed.push_back({"simulation.seed", "--seed " + std::to_string(o.seed)});
+  }
   if (o.render) {  // the render subcommand's options, as overrides the loader checks
     if (!o.size.empty()) {
       int w = 0, h = 0;
@@ -60,21 +68,29 @@ int runCommand(const RunCommandOptions& o) {
       }
       sets.push_back("render.width=" + std::to_string(w));
       sets.push_back("render.height=" + std::to_string(h));
+      typed.push_back({"render.width", "--size " + o.size});
+      typed.push_back({"render.height", "--size " + o.size});
     }
-    if (o.fps > 0) sets.push_back("render.fps=" + std::to_string(o.fps));
-    if (!o.camera.empty()) sets.push_back("render.camera=\"" + o.camera + "\"");
-    if (!o.colour.empty()) sets.push_back("render.colour=\"" + o.colour + "\"");
-    if (!o.look.empty()) sets.push_back("render.look=\"" + o.look + "\"");
-    if (o.frame >= 0) {
-      if (!(o.frame > 0)) {
-        std::fprintf(stderr, "error: --frame %g: expected a time > 0 s\n", o.frame);
-        return 2;
-      }
+    if (o.fps > 0) {
+      sets.push_back("render.fps=" + std::to_string(o.fps));
+      typed.push_back({"render.fps", "--fps " + std::to_string(o.fps)});
+    }
+    for (const auto& [key, value] : {std::pair<const char*, const std::string&>{"camera", o.camera},
+                                     {"colour", o.colour},
+                                     {"look", o.look}}) {
+      if (value.empty()) continue;
+      sets.push_back(std::string("render.") + key + "=\"" + value + "\"");
+      typed.push_back({std::string("render.") + key, std::string("--") + key + " " + value});
+    }
+    if (o.frame > 0) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.17g", o.frame);
       sets.push_back(std::string("simulation.duration=") + buf);
       std::snprintf(buf, sizeof buf, "%.17g", 0.5 * o.frame);
       sets.push_back(std::string("simulation.settle_time=") + buf);
+      std::snprintf(buf, sizeof buf, "%g", o.frame);
+      typed.push_back({"simulation.duration", std::string("--frame ") + buf});
+      typed.push_back({"simulation.settle_time", std::string("--frame ") + buf});
     }
     sets.push_back("output.render=true");  // so the loader checks the meshes; a still turns it off
   }
@@ -83,15 +99,19 @@ int runCommand(const RunCommandOptions& o) {
     scene = loadScene(o.scene, sets);
     if (o.render && o.frame >= 0) scene.output.render = false;
   } catch (const SceneError& e) {
-    for (const std::string& m : e.messages()) std::fprintf(stderr, "error: %s\n", m.c_str());
+    for (const std::string& m : e.messages()) {
+      std::fprintf(stderr, "error: %s\n", nameTypedOption(m, typed).c_str());
+    }
     return 2;
   }
+  printSceneWarnings(scene);
   RunOptions run;
   run.out_dir = o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.scene).stem()
                               : std::filesystem::path(o.out);
   run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
   run.dbvt_margin = o.dbvt_margin;
   run.still = o.render && o.frame >= 0;
+  run.spawn_only = run.still && o.frame == 0;  // --frame 0: the spawn, no step flown
   {  // An output folder that cannot be written is a usage error, found before the run.
     std::error_code ec;
     std::filesystem::create_directories(run.out_dir, ec);
@@ -108,6 +128,12 @@ int runCommand(const RunCommandOptions& o) {
     std::fclose(f);
     std::filesystem::remove(probe, ec);
   }
+  // The folder holds this run's files only: an earlier run's (a trajectory.csv this run does not
+  // write) would be read as this run's.
+  if (const int removed = clearEarlierRun(run.out_dir)) {
+    std::fprintf(stderr, "run: removed %d file%s of an earlier run from %s\n", removed,
+                 removed == 1 ? "" : "s", run.out_dir.string().c_str());
+  }
   const bool tty = isatty(fileno(stderr));
   if (!o.quiet) {
     run.progress = [tty](const RunProgress& p) {
@@ -119,10 +145,16 @@ int runCommand(const RunCommandOptions& o) {
       if (tty && frac >= 1.0) std::fputc('\n', stderr);
     };
   }
-  std::fprintf(stderr, "run: %s, %lld birds, %.1f s at dt %.4g s, %d threads -> %s\n",
-               o.scene.c_str(), static_cast<long long>(scene.birdCount()),
-               scene.simulation.duration, scene.simulation.dt, run.threads,
-               run.out_dir.string().c_str());
+  if (run.spawn_only) {
+    std::fprintf(stderr, "run: %s, %lld birds, the spawn only (t = 0, no step) -> %s\n",
+                 o.scene.c_str(), static_cast<long long>(scene.birdCount()),
+                 run.out_dir.string().c_str());
+  } else {
+    std::fprintf(stderr, "run: %s, %lld birds, %.1f s at dt %.4g s, %d threads -> %s\n",
+                 o.scene.c_str(), static_cast<long long>(scene.birdCount()),
+                 scene.simulation.duration, scene.simulation.dt, run.threads,
+                 run.out_dir.string().c_str());
+  }
   // Ctrl-C and SIGTERM finish the current step and close every file.
   run.stop = &g_stop;
   std::signal(SIGINT, onSignal);
@@ -137,23 +169,25 @@ int runCommand(const RunCommandOptions& o) {
       return 130;
     }
     const FlockMetrics& m = r.last;
-    std::printf("done: %ld steps in %.1f s wall (%.2f ms per step, %.3g bird-steps/s)\n", r.steps,
-                r.wall_seconds, 1e3 * r.step_seconds / r.steps,
-                double(scene.birdCount()) * r.steps / r.step_seconds);
-    const StageTimes& s = r.stages;
-    const double per = 1e3 / double(r.steps);
-    std::printf(
-        "per step: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
-        "gather+wrap %.2f ms\n",
-        per * (r.step_seconds - s.total()), per * s.neighbours, per * s.perceive, per * s.fly,
-        per * (s.gather + s.wrap));
+    if (r.steps > 0) {
+      std::printf("done: %ld steps in %.1f s wall (%.2f ms per step, %.3g bird-steps/s)\n", r.steps,
+                  r.wall_seconds, 1e3 * r.step_seconds / r.steps,
+                  double(scene.birdCount()) * r.steps / r.step_seconds);
+      const StageTimes& s = r.stages;
+      const double per = 1e3 / double(r.steps);
+      std::printf(
+          "per step: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
+          "gather+wrap %.2f ms\n",
+          per * (r.step_seconds - s.total()), per * s.neighbours, per * s.perceive, per * s.fly,
+          per * (s.gather + s.wrap));
+    }
     std::printf(
         "at t = %.1f s: speed %.2f m/s, polarization %.3f, largest cluster %.3f, "
         "%d sub-flocks, nn distance %.2f m, extents %.1f x %.1f x %.1f m, "
         "boundary birds %.3f\n",
-        scene.simulation.duration, m.mean_speed, m.polarization, m.largest_cluster_fraction,
-        m.subflocks, m.mean_nn_distance, m.extent[0], m.extent[1], m.extent[2],
-        m.boundary_fraction);
+        double(r.steps) * scene.simulation.dt, m.mean_speed, m.polarization,
+        m.largest_cluster_fraction, m.subflocks, m.mean_nn_distance, m.extent[0], m.extent[1],
+        m.extent[2], m.boundary_fraction);
     if (scene.output.energy) {
       const PowerTerms& e = r.energy;
       std::printf(
@@ -198,17 +232,27 @@ int runCommand(const RunCommandOptions& o) {
         return int(std::find(columns.begin(), columns.end(), name) - columns.begin()) + 1;
       });
     }
-    std::printf("outputs: %s/{scene.toml, series.csv%s%s%s%s%s%s}\n", run.out_dir.string().c_str(),
-                scene.output.final_state ? ", final_state.csv" : "",
-                scene.output.trajectory_every > 0 ? ", trajectory.csv" : "",
-                scene.output.observables ? ", observables.csv" : "",
-                scene.output.energy ? ", energy.csv, energy_birds.csv" : "",
-                scene.output.spectrum ? ", spectrum.csv, spectrogram.csv, events.csv, "
-                                        "spectrogram.png, se.png"
-                                      : "",
-                predators   ? ", predators.csv, catches.csv, world.png"
-                : obstacles ? ", world.png"
-                            : "");
+    const bool series_png = plotSeries(run.out_dir, o.scene);
+    std::string listed;
+    for (const std::string& f : runOutputFiles(scene, run.still)) {
+      if (f == "series.png" && !series_png) continue;
+      if (f == "video.mp4" && !std::filesystem::exists(run.out_dir / f)) continue;
+      listed += (listed.empty() ? "" : ", ") + f;
+    }
+    std::printf("outputs: %s/{%s}\n", run.out_dir.string().c_str(), listed.c_str());
+    // What to look at next.
+    const std::string d = run.out_dir.string();
+    const bool analysable = scene.output.trajectory_every > 0 || scene.output.observables;
+    std::string next =
+        run.still      ? "open " + d + "/still.png"
+        : r.frames > 0 ? "play " + d + "/video.mp4 (or the frames in " + d + "/frames)"
+        : series_png   ? "open " + d + "/series.png (order, spacing, speed and height over time)"
+                       : "plot " + d + "/series.csv (columns in README, \"Outputs of flock2 run\")";
+    next += analysable ? "; flock2 analyze " + d + " sets the flock beside real starling flocks"
+                       : "; for the field observables add --set output.observables=true and run "
+                         "flock2 analyze " +
+                             d;
+    std::printf("next: %s\n", next.c_str());
   } catch (const NonFiniteError& e) {
     std::fprintf(stderr, "\nerror: the run stopped: %s\n", e.what());
     return 1;

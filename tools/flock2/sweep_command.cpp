@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -12,9 +13,11 @@
 #include <map>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "flock2/run/scene_run.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "plots.hpp"
+#include "run_estimate.hpp"
 
 namespace flock2::cli {
 namespace {
@@ -41,21 +44,91 @@ struct Variant {
 };
 
 // The metrics plotted against the swept value (columns of summary.csv).
-const char* kPlotted[] = {"spectral_events",  "event_energy",  "low_band_energy",
-                          "high_band_energy", "polarization",  "largest_cluster_fraction",
+const char* kPlotted[] = {"spectral_events",  "event_energy",       "low_band_energy",
+                          "high_band_energy", "polarization",       "largest_cluster_fraction",
                           "subflocks",        "mean_nn_distance_m", "extent_ratio_21"};
+
+// A word for the job files: the program as "${FLOCK2:-/abs/path}", so a cluster can point at
+// its own build; a path the double quotes would not keep literal falls back to single quotes.
+std::string programWord(const std::string& program) {
+  if (program.find_first_of("\"$`\\}") != std::string::npos) return quoted(program);
+  return "\"${FLOCK2:-" + program + "}\"";
+}
+
+// jobs.txt (one line per run for GNU parallel, skipping a run whose summary.csv exists),
+// slurm.sh (a job array over the lines, with placeholders to fill) and README.txt (how to run
+// and collect).
+void writeJobFiles(const fs::path& out, const std::string& program,
+                   const std::vector<Variant>& variants, const std::string& vary,
+                   const std::string& scene_path, const std::string& collect, const Scene& base) {
+  {
+    std::ofstream list(out / "jobs.txt");
+    for (const Variant& v : variants) {
+      list << "[ -e " << quoted((v.dir / "summary.csv").string()) << " ] || { mkdir -p "
+           << quoted(v.dir.parent_path().string()) << " && " << programWord(program);
+      for (const std::string& a : v.args) list << ' ' << quoted(a);
+      list << " --threads \"${FLOCK2_THREADS:-1}\" > " << quoted(v.dir.string() + ".log")
+           << " 2>&1; }\n";
+    }
+  }
+  const auto estimate = estimateRun(base, 1, defaultBenchmarks());
+  char per_run[160] = "unknown (no benchmark figures)";
+  if (estimate) {
+    const double t = estimate->seconds;
+    std::snprintf(per_run, sizeof per_run, "about %.0f %s at 1 thread (as flock2 check estimates)",
+                  t < 120 ? std::ceil(t) : std::ceil(t / 60), t < 120 ? "s" : "min");
+  }
+  {
+    std::ofstream slurm(out / "slurm.sh");
+    slurm << "#!/bin/bash\n"
+          << "# flock2 sweep of " << vary << " over " << scene_path << ": one array task per run.\n"
+          << "# Submit from anywhere: sbatch " << (out / "slurm.sh").string() << "\n"
+          << "# Each run's flight takes " << per_run << "; set --time with a margin.\n"
+          << "#SBATCH --job-name=flock2-sweep\n"
+          << "#SBATCH --array=0-" << variants.size() - 1 << "\n"
+          << "#SBATCH --cpus-per-task=1\n"
+          << "#SBATCH --output=" << (out / "slurm-%A_%a.log").string() << "\n"
+          << "# Fill in for your cluster (remove one '#' to enable):\n"
+          << "##SBATCH --time=01:00:00\n"
+          << "##SBATCH --mem=2G\n"
+          << "##SBATCH --partition=PARTITION\n"
+          << "##SBATCH --account=ACCOUNT\n"
+          << "# The flock2 binary (default the one that wrote this file): export FLOCK2=...\n"
+          << "export FLOCK2_THREADS=\"${SLURM_CPUS_PER_TASK:-1}\"\n"
+          << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" "
+          << quoted((out / "jobs.txt").string()) << ")\n"
+          << "eval \"$line\"\n"
+          << "# When every task has finished, collect sweep.csv and the figures:\n"
+          << "#   " << collect << "\n";
+  }
+  std::ofstream readme(out / "README.txt");
+  readme << "flock2 sweep of " << vary << " over " << scene_path << ": " << variants.size()
+         << " runs, each into <key>=<value>/seed-<seed>/ with a .log beside it.\n\n"
+         << "jobs.txt has one shell command per run; a run whose summary.csv exists is skipped,\n"
+         << "so any of these can be repeated after an interruption. Paths are absolute.\n"
+         << "  GNU parallel, N runs at a time on this machine:  parallel -j N < jobs.txt\n"
+         << "  threads per run (default 1; results do not depend on it):  FLOCK2_THREADS=2\n"
+         << "  another flock2 binary:  FLOCK2=/path/to/flock2 parallel -j N < jobs.txt\n"
+         << "  Slurm: fill in the ##SBATCH placeholders in slurm.sh, then sbatch slurm.sh\n\n"
+         << "Each run's flight takes " << per_run << ".\n"
+         << "When all have finished, collect sweep.csv and sweep_<metric>.png (it runs nothing\n"
+         << "that is finished):\n  " << collect << "\n";
+}
 
 }  // namespace
 
 int runSweep(const SweepOptions& o) {
+  if (sceneTakenBySet("sweep", o.scene, o.sets)) return 2;
   // key=start:stop:step
   const std::size_t eq = o.vary.find('=');
   double start = 0, stop = 0, step = 0;
-  const bool parsed = eq != std::string::npos &&
-                      std::sscanf(o.vary.c_str() + eq + 1, "%lf:%lf:%lf", &start, &stop, &step) == 3;
+  const bool parsed = eq != std::string::npos && std::sscanf(o.vary.c_str() + eq + 1, "%lf:%lf:%lf",
+                                                             &start, &stop, &step) == 3;
   if (!parsed || !(step > 0) || stop < start) {
-    std::fprintf(stderr, "error: --vary %s: expected key=start:stop:step with step > 0 and "
-                         "start <= stop, e.g. social.fov=90:360:30\n", o.vary.c_str());
+    std::fprintf(stderr,
+                 "error: --vary %s: expected key=start:stop:step with step > 0 and "
+                 "start <= stop, e.g. social.fov=90:360:30\n",
+                 o.vary.c_str());
     return 2;
   }
   const std::string key = o.vary.substr(0, eq);
@@ -80,15 +153,19 @@ int runSweep(const SweepOptions& o) {
       return 2;
     }
   }
-  const fs::path out = o.out.empty() ? fs::path("out") / (fs::path(o.scene).stem().string() + "-sweep")
-                                     : fs::path(o.out);
+  const fs::path out_given = o.out.empty()
+                                 ? fs::path("out") / (fs::path(o.scene).stem().string() + "-sweep")
+                                 : fs::path(o.out);
   std::error_code ec;
-  fs::create_directories(out, ec);
+  fs::create_directories(out_given, ec);
   if (ec) {
-    std::fprintf(stderr, "error: %s: cannot create the sweep folder (%s)\n", out.c_str(),
+    std::fprintf(stderr, "error: %s: cannot create the sweep folder (%s)\n", out_given.c_str(),
                  ec.message().c_str());
     return 2;
   }
+  // Absolute paths, so the job files run from any working folder (a cluster node's).
+  const fs::path out = fs::absolute(out_given).lexically_normal();
+  const std::string scene_path = fs::absolute(o.scene).lexically_normal().string();
   char exe[4096];
   const ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
   const std::string program = len > 0 ? std::string(exe, std::size_t(len)) : "flock2";
@@ -102,42 +179,43 @@ int runSweep(const SweepOptions& o) {
       var.value = v;
       var.seed = static_cast<long long>(base.simulation.seed) + r;
       var.dir = out / (key + "=" + shortest(v)) / ("seed-" + std::to_string(var.seed));
-      var.args = {"run", o.scene};
+      var.args = {"run", scene_path};
       for (const std::string& s : o.sets) var.args.insert(var.args.end(), {"--set", s});
-      var.args.insert(var.args.end(), {"--set", key + "=" + shortest(v), "--seed",
-                                       std::to_string(var.seed), "--out", var.dir.string(),
-                                       "--threads", std::to_string(threads), "--quiet"});
+      var.args.insert(var.args.end(),
+                      {"--set", key + "=" + shortest(v), "--seed", std::to_string(var.seed),
+                       "--out", var.dir.string(), "--quiet"});
       variants.push_back(var);
     }
   }
-  // jobs.txt for GNU parallel, slurm.sh for a cluster.
-  {
-    std::ofstream list(out / "jobs.txt");
-    for (const Variant& v : variants) {
-      list << "mkdir -p " << quoted(v.dir.parent_path().string()) << " && " << quoted(program);
-      for (const std::string& a : v.args) list << ' ' << quoted(a);
-      list << " > " << quoted((v.dir.string() + ".log")) << " 2>&1\n";
-    }
-    std::ofstream slurm(out / "slurm.sh");
-    slurm << "#!/bin/bash\n# flock2 sweep of " << o.vary << " over " << o.scene << ": one array task per run.\n"
-          << "#SBATCH --job-name=flock2-sweep\n#SBATCH --array=0-" << variants.size() - 1 << "\n"
-          << "#SBATCH --cpus-per-task=" << threads << "\n"
-          << "# Submit from the folder flock2 sweep ran in: sbatch " << (out / "slurm.sh").string() << "\n"
-          << "mkdir -p " << quoted(out.string()) << "\n"
-          << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << quoted((out / "jobs.txt").string()) << ")\n"
-          << "eval \"$line\"\n";
+  // The command that collects sweep.csv once the jobs have run (it runs nothing finished).
+  std::string collect = quoted(program) + " sweep " + quoted(scene_path) + " --vary " +
+                        quoted(o.vary) + " --repeat " + std::to_string(o.repeat) + " --out " +
+                        quoted(out.string());
+  if (!o.sets.empty()) {
+    collect += " --set";
+    for (const std::string& set : o.sets) collect += " " + quoted(set);
   }
+  writeJobFiles(out, program, variants, o.vary, scene_path, collect, base);
   std::size_t done = 0;
   std::vector<const Variant*> pending;
   for (const Variant& v : variants) {
-    if (fs::exists(v.dir / "summary.csv")) ++done;
-    else pending.push_back(&v);
+    if (fs::exists(v.dir / "summary.csv"))
+      ++done;
+    else
+      pending.push_back(&v);
   }
-  std::printf("sweep: %s over %zu values x %d seeds = %zu runs; %zu finished, %zu to run, %d at "
-              "a time; job list %s/jobs.txt, Slurm array %s/slurm.sh\n",
-              o.vary.c_str(), values.size(), o.repeat, variants.size(), done, pending.size(), jobs,
-              out.c_str(), out.c_str());
-  if (o.jobs_only) return 0;
+  std::printf(
+      "sweep: %s over %zu values x %d seeds = %zu runs; %zu finished, %zu to run, %d at "
+      "a time; job list %s/jobs.txt, Slurm array %s/slurm.sh\n",
+      o.vary.c_str(), values.size(), o.repeat, variants.size(), done, pending.size(), jobs,
+      out.c_str(), out.c_str());
+  if (o.jobs_only) {
+    std::printf(
+        "sweep: run them with `parallel -j N < %s/jobs.txt` (FLOCK2_THREADS=k threads "
+        "each, default 1) or `sbatch %s/slurm.sh`; then collect sweep.csv with: %s\n",
+        out.c_str(), out.c_str(), collect.c_str());
+    return 0;
+  }
 
   // Run the pending variants as child processes, `jobs` at a time.
   int failures = 0;
@@ -154,8 +232,10 @@ int runSweep(const SweepOptions& o) {
         const std::string log = v->dir.string() + ".log";
         std::FILE* f = std::freopen(log.c_str(), "w", stdout);
         if (f) dup2(fileno(stdout), STDERR_FILENO);
+        std::vector<std::string> args = v->args;
+        args.insert(args.end(), {"--threads", std::to_string(threads)});
         std::vector<char*> argv = {const_cast<char*>(program.c_str())};
-        for (const std::string& a : v->args) argv.push_back(const_cast<char*>(a.c_str()));
+        for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
         argv.push_back(nullptr);
         execv(program.c_str(), argv.data());
         _exit(127);
@@ -182,27 +262,39 @@ int runSweep(const SweepOptions& o) {
   for (const std::string& c : summaryColumns()) csv << ',' << c;
   csv << '\n';
   std::size_t rows = 0;
+  std::vector<bool> measured(summaryColumns().size(), false);  // some run has a value, not NA
   for (const Variant& v : variants) {
     std::ifstream in(v.dir / "summary.csv");
     std::string header, row;
     if (!std::getline(in, header) || !std::getline(in, row)) continue;
     csv << shortest(v.value) << ',' << row << '\n';
+    std::stringstream fields(row);
+    std::size_t k = 0;
+    for (std::string f; std::getline(fields, f, ',') && k < measured.size(); ++k) {
+      if (f != "NA") measured[k] = true;
+    }
     ++rows;
   }
   csv.close();
   // One PNG per metric against the swept value.
   std::ostringstream gp;
-  gp << "set datafile separator ','\nset terminal pngcairo size 800,500 font ',11' noenhanced\n"
+  gp << "set datafile separator ','\nset datafile missing 'NA'\n"
+     << "set terminal pngcairo size 800,500 font ',11' noenhanced\n"
      << "set grid\n"
      << "set xlabel '" << key << "'\nset key off\n";
+  std::string unplotted;
   for (const char* metric : kPlotted) {
-    int column = 2;
-    for (const std::string& c : summaryColumns()) {
-      if (c == metric) break;
-      ++column;
+    const auto& names = summaryColumns();
+    const std::size_t k =
+        std::size_t(std::find(names.begin(), names.end(), metric) - names.begin());
+    const int column = int(k) + 2;  // after the value
+    if (!measured[k]) {             // an analysis these runs did not do: no figure of NA
+      unplotted += (unplotted.empty() ? "" : ", ") + std::string(metric);
+      continue;
     }
     gp << "set output '" << (out / ("sweep_" + std::string(metric) + ".png")).string() << "'\n"
-       << "set title '" << metric << " against " << key << " (" << o.repeat << " seed(s) per value)'\n"
+       << "set title '" << metric << " against " << key << " (" << o.repeat
+       << " seed(s) per value)'\n"
        << "set ylabel '" << metric << "'\n"
        << "plot '" << (out / "sweep.csv").string() << "' every ::1 using 1:" << column
        << " with points pt 7 ps 1 lc rgb '#1f77b4', '' every ::1 using 1:" << column
@@ -211,6 +303,12 @@ int runSweep(const SweepOptions& o) {
   runGnuplot(out / "sweep.gp", gp.str());
   std::printf("sweep: %zu of %zu runs collected in %s/sweep.csv, figures %s/sweep_*.png\n", rows,
               variants.size(), out.c_str(), out.c_str());
+  if (!unplotted.empty()) {
+    std::printf(
+        "sweep: not measured by these runs, so not drawn: %s (output.spectrum = true "
+        "measures the spectral ones)\n",
+        unplotted.c_str());
+  }
   return failures ? 1 : 0;
 }
 

@@ -22,17 +22,23 @@ int runWaves(const WavesOptions& o) {
          "analysis_fraction\n";
   md << "| model | birds | events (> threshold) | mean event SE | low band (< 25 Hz) | high band "
         "(75-100 Hz) | analysis share of run time |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  // One colour range for both spectrograms, so that the pair compares by eye.
+  std::vector<std::filesystem::path> dirs;
+  for (const SetMember& m : members) dirs.push_back(out / m.stem);
+  const DecibelRange colours = sharedDecibelRange(dirs);
   for (std::size_t i = 0; i < members.size(); ++i) {
     const Scene& s = (*scenes)[i];
     const RunResult& r = (*results)[i];
-    plotSpectrum(out / members[i].stem, members[i].title, r.trend_slope, r.trend_intercept);
+    plotSpectrum(out / members[i].stem, members[i].title, r.trend_slope, r.trend_intercept,
+                 &colours);
     const double share = r.analysis_seconds / r.wall_seconds;
     csv << members[i].stem << ',' << s.birdCount() << ',' << s.simulation.duration << ','
         << s.simulation.settle_time << ',' << s.output.event_threshold << ',' << r.spectral_events
         << ',' << r.event_energy << ',' << r.low_band_energy << ',' << r.high_band_energy << ','
         << share << '\n';
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %lld | %d (> %.0f %%) | %.4g | %.4g | %.4g | %.1f %% |\n",
+    std::snprintf(line, sizeof line,
+                  "| %s | %lld | %d (> %.0f %%) | %.4g | %.4g | %.4g | %.1f %% |\n",
                   members[i].title.c_str(), static_cast<long long>(s.birdCount()),
                   r.spectral_events, 100 * s.output.event_threshold, r.event_energy,
                   r.low_band_energy, r.high_band_energy, 100 * share);
@@ -45,6 +51,8 @@ int runWaves(const WavesOptions& o) {
   md.close();
   std::ifstream in(out / "summary.md");
   std::printf("%s", std::string(std::istreambuf_iterator<char>(in), {}).c_str());
+  std::printf("spectrograms: one colour range, %.0f to %.0f dB re 1 (rad/s^2)^2\n", colours.low,
+              colours.high);
   std::printf("outputs: %s/{summary.csv, summary.md, waves-*/spectrogram.png, waves-*/se.png}\n",
               out.string().c_str());
   return 0;

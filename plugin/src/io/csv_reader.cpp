@@ -1,5 +1,6 @@
 #include "flock2/io/csv_reader.hpp"
 
+#include <limits>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -44,7 +45,12 @@ bool CsvReader::next(std::vector<double>& values) {
     const char* p = text_.c_str();
     for (std::size_t k = 0; k < columns_.size(); ++k) {
       char* end = nullptr;
-      values[k] = std::strtod(p, &end);
+      if (p[0] == 'N' && p[1] == 'A' && (p[2] == ',' || p[2] == '\0' || p[2] == '\r')) {
+        values[k] = std::numeric_limits<double>::quiet_NaN();  // "NA": not measured
+        end = const_cast<char*>(p + 2);
+      } else {
+        values[k] = std::strtod(p, &end);
+      }
       const bool last = k + 1 == columns_.size();
       const bool row_ends = *end == '\0' || (*end == '\r' && end[1] == '\0');
       const char* problem = end == p            ? (*p == '\0' ? "too few fields" : "not a number")

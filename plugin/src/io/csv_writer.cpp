@@ -64,7 +64,9 @@ void CsvWriter::row(const std::vector<double>& values) {
   char buf[32];
   for (std::size_t i = 0; i < values.size(); ++i) {
     const double v = values[i];
-    if (v == std::floor(v) && std::abs(v) < 1e15) {
+    if (std::isnan(v)) {
+      std::snprintf(buf, sizeof buf, "NA");  // not measured; read back as NaN
+    } else if (v == std::floor(v) && std::abs(v) < 1e15) {
       std::snprintf(buf, sizeof buf, "%.0f", v);
     } else {
       std::snprintf(buf, sizeof buf, "%.10g", v);

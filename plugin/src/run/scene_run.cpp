@@ -188,7 +188,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   }
 
   const double dt = scene.simulation.dt;
-  const long steps = std::lround(scene.simulation.duration / dt);
+  const long steps = options.spawn_only ? 0 : std::lround(scene.simulation.duration / dt);
   const long series_every = std::max(1L, std::lround(scene.output.series_interval / dt));
   FlockSnapshot state;
   RunResult result;
@@ -501,14 +501,17 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   }
   if (!result.interrupted) {  // a finished run only
     const FlockMetrics& m = result.last;
+    // An analysis the scene did not ask for is not a measured zero: NaN, written "NA".
+    constexpr double kNotRun = std::numeric_limits<double>::quiet_NaN();
+    const bool spectral = scene.output.spectrum, powers = scene.output.energy;
     CsvWriter summary(options.out_dir / "summary.csv", summaryColumns());
     summary.row({double(scene.simulation.seed),
                  double(scene.birdCount()),
                  double(result.steps),
-                 double(result.spectral_events),
-                 result.event_energy,
-                 result.low_band_energy,
-                 result.high_band_energy,
+                 spectral ? double(result.spectral_events) : kNotRun,
+                 spectral ? result.event_energy : kNotRun,
+                 spectral ? result.low_band_energy : kNotRun,
+                 spectral ? result.high_band_energy : kNotRun,
                  m.mean_speed,
                  m.polarization,
                  m.largest_cluster_fraction,
@@ -517,11 +520,11 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
                  m.ratio21(),
                  m.ratio31(),
                  m.boundary_fraction,
-                 result.energy.mech,
-                 result.energy.turn,
-                 result.energy.induced_turn,
-                 double(result.obstacle_collisions),
-                 double(result.catches),
+                 powers ? result.energy.mech : kNotRun,
+                 powers ? result.energy.turn : kNotRun,
+                 powers ? result.energy.induced_turn : kNotRun,
+                 contacts ? double(result.obstacle_collisions) : kNotRun,
+                 hunter ? double(result.catches) : kNotRun,
                  seconds(start)});
   }
   result.stages = flock.stageTimes();

@@ -109,6 +109,7 @@ std::string fmt(double v) {
 struct Context {
   std::string file;
   std::vector<std::string> errors;
+  std::vector<std::string> warnings;  // accepted, but probably not what was meant
 
   std::string where(const toml::source_region& r, const std::string& key_path) const {
     if (r.begin.line == 0) return "--set " + key_path;
@@ -116,6 +117,7 @@ struct Context {
     return f + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column);
   }
   void error(const std::string& w, const std::string& what) { errors.push_back(w + ": " + what); }
+  void warn(const std::string& w, const std::string& what) { warnings.push_back(w + ": " + what); }
 };
 
 // A numeric range with open or closed ends, printable as "[0, 1)".
@@ -183,6 +185,26 @@ class TableReader {
                                          ", got " + shown(*n));
     }
     out = *v;
+  }
+  // An angle in degrees. A value below 2 pi where the default is large is most likely radians
+  // typed by mistake (fov = 5.06 for 290 degrees): accepted, with a warning naming the fix.
+  void angle(const char* key, double& out, Range range) {
+    const double default_deg = out;
+    const toml::node* n = table_ ? table_->get(key) : nullptr;
+    number(key, out, range, " degrees");
+    constexpr double kTwoPi = 6.283185307179586;
+    if (n && out != default_deg && out != 0 && std::abs(out) < kTwoPi &&
+        std::abs(default_deg) >= 15) {
+      ctx_.warn(at(*n, key), label(key) + fmt(out) + " degrees is less than 2 pi; angles are in " +
+                                 "degrees here (the default is " + fmt(default_deg) +
+                                 "); if you meant " + fmt(out) + " rad, write " +
+                                 fmt(std::round(out * 180 / 3.141592653589793 * 10) / 10));
+    }
+  }
+  // Whether `key` was given by --set rather than by the file.
+  bool fromOverride(const char* key) const {
+    const toml::node* n = table_ ? table_->get(key) : nullptr;
+    return n && n->source().begin.line == 0;
   }
   void integer(const char* key, std::int64_t& out, std::int64_t lo, std::int64_t hi,
                const char* unit) {
@@ -340,7 +362,7 @@ void readFlight(TableReader& r, FlightParams& f, double& stall_angle_deg) {
   f.inertia = {inertia.x(), inertia.y(), inertia.z()};
   r.number("lift_coefficient", f.lift_coefficient_trim, above(0), "");
   r.number("drag_coefficient", f.drag_coefficient_trim, above(0), "");
-  r.number("stall_angle", stall_angle_deg, {0, 45, true, true}, " degrees");
+  r.angle("stall_angle", stall_angle_deg, {0, 45, true, true});
   r.number("stall_sharpness", f.stall_sharpness, above(0), " per rad");
   r.number("usable_lift_fraction", f.usable_lift_fraction, {0, 1, true, false}, "");
   r.number("thrust", f.thrust, atLeast(0), " N");
@@ -362,7 +384,7 @@ void readSocial(TableReader& r, Scene& s) {
   r.number("boundary", p.boundary, atLeast(0), "");
   r.number("boundary_size", p.boundary_size, atLeast(0), " birds");
   r.integer("neighbors", s.neighbours, 0, kMaxNeighbours, " birds");
-  r.number("fov", s.field_of_view_deg, between(0, 360), " degrees");
+  r.angle("fov", s.field_of_view_deg, between(0, 360));
   r.number("radius", s.radius, above(0), " m");
   r.number("avoid_floor", p.avoid_floor, above(0), " m");
   r.number("avoid_radius", p.avoid_radius, atLeast(0), " m");
@@ -374,9 +396,9 @@ void readSocial(TableReader& r, Scene& s) {
   r.choice("targets", s.targets, {"literal", "integrating"});
   r.number("target_step", p.integrator.target_step, above(0), " s");
   r.number("pitch_decay_time", p.integrator.pitch_decay_time, above(0), " s");
-  r.number("max_heading_error", s.max_heading_error_deg, {0, 180, false, true}, " degrees");
-  r.number("pitch_target_min", s.pitch_target_min_deg, between(-90, 0), " degrees");
-  r.number("pitch_target_max", s.pitch_target_max_deg, between(0, 90), " degrees");
+  r.angle("max_heading_error", s.max_heading_error_deg, {0, 180, false, true});
+  r.angle("pitch_target_min", s.pitch_target_min_deg, between(-90, 0));
+  r.angle("pitch_target_max", s.pitch_target_max_deg, between(0, 90));
 }
 
 void readSpawn(TableReader& r, FlockSpawn& f) {
@@ -387,7 +409,7 @@ void readSpawn(TableReader& r, FlockSpawn& f) {
   r.vec3("size", f.size, " m");
   r.number("speed", f.speed, above(0), " m/s");
   r.number("heading", f.heading, between(-360, 360), " degrees");
-  r.number("heading_spread", f.heading_spread, between(0, 360), " degrees");
+  r.angle("heading_spread", f.heading_spread, between(0, 360));
 }
 
 void readObstacle(TableReader& r, ObstacleSpec& o) {
@@ -445,7 +467,7 @@ std::string resolveMeshPath(const std::string& mesh, const toml::node* node, con
 }
 
 // Checks that need several keys at once.
-void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableReader& world,
+void checkCombinations(Scene& s, Context& ctx, TableReader& sim, TableReader& world,
                        TableReader& flight, TableReader& output, std::vector<TableReader>& flocks) {
   const WorldSettings& w = s.world;
   for (int a = 0; a < 3; ++a) {
@@ -468,12 +490,24 @@ void checkCombinations(const Scene& s, Context& ctx, TableReader& sim, TableRead
     ctx.error(world.whereOf("ground_height"),
               world.label("ground_height") + "must lie in [min.y, max.y) of the bounds");
   }
-  const SimulationSettings& sm = s.simulation;
+  SimulationSettings& sm = s.simulation;
   if (sm.settle_time >= sm.duration) {
-    ctx.error(sim.whereOf("settle_time"), sim.label("settle_time") +
-                                              "must be shorter than "
-                                              "duration (" +
-                                              fmt(sm.duration) + " s)");
+    if (sim.fromOverride("duration") && !sim.fromOverride("settle_time")) {
+      // A short run asked for on the command line (--set simulation.duration=2): the averages
+      // start halfway instead, said in one line.
+      const double settle = 0.5 * sm.duration;
+      ctx.warn("--set simulation.duration=" + fmt(sm.duration),
+               "shorter than the scene's settle_time (" + fmt(sm.settle_time) + " s, " +
+                   sim.whereOf("settle_time") + "); settle_time " + fmt(settle) +
+                   " s (half the run) is used; --set simulation.settle_time=... to choose");
+      sm.settle_time = settle;
+    } else {
+      ctx.error(sim.whereOf("settle_time"),
+                sim.label("settle_time") + "must be shorter than duration (" + fmt(sm.duration) +
+                    " s, " + sim.whereOf("duration") +
+                    "); lower settle_time or raise duration (e.g. --set simulation.settle_time=" +
+                    fmt(0.5 * sm.duration) + ")");
+    }
   }
   if (sm.dt > sm.duration) {
     ctx.error(sim.whereOf("dt"), sim.label("dt") + "must not exceed duration");
@@ -545,7 +579,7 @@ void readRender(TableReader& r, RenderSettings& v, const Context& ctx) {
   r.choice("camera", v.camera, {"fixed", "orbit", "follow"});
   r.vec3("position", v.position, " m");
   r.vec3("target", v.target, " m");
-  r.number("fov", v.fov, {0, 180, true, true}, " degrees");
+  r.angle("fov", v.fov, {0, 180, true, true});
   r.number("distance", v.distance, above(0), " m");
   r.number("elevation", v.elevation, between(-1e4, 1e4), " m");
   r.number("orbit_period", v.orbit_period, above(0), " s");
@@ -652,6 +686,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   for (const std::string& o : overrides) applyOverride(root, o, ctx);
   Scene s;
   s.source = ctx.file;
+  s.overrides.assign(overrides.begin(), overrides.end());
   auto section = [&](const char* name) -> const toml::table* {
     const toml::node* n = root.get(name);
     if (n && !n->is_table()) {
@@ -711,7 +746,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   readRender(render, s.render, ctx);
   TableReader avoidance(section("avoidance"), "avoidance", ctx);
   avoidance.number("look_ahead", s.avoidance.look_ahead, above(0), " m");
-  avoidance.number("ray_angle", s.avoidance_ray_angle_deg, {0, 90, false, true}, " degrees");
+  avoidance.angle("ray_angle", s.avoidance_ray_angle_deg, {0, 90, false, true});
   avoidance.number("strength", s.avoidance.strength, atLeast(0), "");
   TableReader predator_flight(section("predator_flight"), "predator_flight", ctx);
   readFlight(predator_flight, s.predator_flight, s.predator_stall_angle_deg);
@@ -719,7 +754,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
   readHunt(hunt, s.hunt);
   TableReader escape(section("escape"), "escape", ctx);
   escape.number("detection_radius", s.escape.detection_radius, above(0), " m");
-  escape.number("fov", s.escape_fov_deg, between(0, 360), " degrees");
+  escape.angle("fov", s.escape_fov_deg, between(0, 360));
   escape.number("strength", s.escape.strength, atLeast(0), "");
 
   // Arrays of tables: [[flock]], [[obstacle]], [[predator]].
@@ -789,6 +824,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
     }
   }
   if (!ctx.errors.empty()) throw SceneError(ctx.errors);
+  s.warnings = std::move(ctx.warnings);
   return s;
 }
 
@@ -796,7 +832,7 @@ Scene readScene(toml::table& root, Context& ctx, std::span<const std::string> ov
 
 Scene parseScene(const std::string& text, const std::string& name,
                  std::span<const std::string> overrides) {
-  Context ctx{name, {}};
+  Context ctx{name, {}, {}};
   toml::table root;
   try {
     root = toml::parse(text, name);
@@ -880,8 +916,15 @@ std::string resolvedSceneToml(const Scene& s) {
   auto vec = [&o](const char* key, const Vec3& v) {
     o << key << " = [" << fmt(v.x()) << ", " << fmt(v.y()) << ", " << fmt(v.z()) << "]\n";
   };
-  o << "# Resolved scene written by flock2 " << kVersion << " from " << s.source << "\n"
-    << "# Every key is present with the value the run used; running this file reproduces it.\n\n";
+  o << "# Resolved scene written by flock2 " << kVersion << " (commit " << commitId() << ") from "
+    << s.source << "\n";
+  for (const std::string& set : s.overrides) {  // one comment line each; a newline cannot end it
+    std::string shown = set;
+    std::replace(shown.begin(), shown.end(), '\n', ' ');
+    std::replace(shown.begin(), shown.end(), '\r', ' ');
+    o << "#   --set " << shown << "\n";
+  }
+  o << "# Every key is present with the value the run used; running this file reproduces it.\n\n";
   o << "[simulation]\n";
   num("dt", s.simulation.dt);
   num("duration", s.simulation.duration);

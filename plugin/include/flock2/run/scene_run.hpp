@@ -34,6 +34,8 @@ struct RunOptions {
   /// Render one still of the end state as still.png ([render] settings), whatever
   /// output.render says.
   bool still = false;
+  /// Fly no step: the outputs (and the still) show the spawn, t = 0 (flock2 render --frame 0).
+  bool spawn_only = false;
   /// When set and true, the run stops after the current step, writes the final state and
   /// closes every file (e.g. from a SIGINT handler). RunResult::interrupted tells.
   const std::atomic<bool>* stop = nullptr;

@@ -130,6 +130,10 @@ struct OutputSettings {
 /// A whole scene. Angles in degrees, as in the file.
 struct Scene {
   std::string source;  ///< the file it came from (for messages), or "" if built
+  std::vector<std::string> overrides;  ///< the --set strings applied to it, in order
+  /// What the loader accepted but doubts ("file:line:col: [table] key: ..."), for the caller
+  /// to print: an angle that looks like radians, a settle time moved for a short --set run.
+  std::vector<std::string> warnings;
   SimulationSettings simulation;
   WorldSettings world;
   FlightParams flight;            ///< stall_angle unused here: see stall_angle_deg
