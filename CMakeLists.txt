@@ -32,7 +32,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# Bullet through pkg-config, single precision (notes/bullet-notes.md section 4).
+# Bullet through pkg-config, single precision (docs/design.md, "Measured facts about Bullet 3.24").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs one libFuzzer harness for a given time (issue 9).
+# Runs one libFuzzer harness for a given time.
 #   ./tools/fuzz.sh scene SECONDS [libFuzzer options...]
 # Harnesses: scene (the scene loader; seed corpus: scenes/*.toml), mesh (the mesh loader; input:
 # one format byte, 0 OBJ 1 STL 2 PLY 3 glTF 4 GLB 5 FBX (mod 6), then the file; seed corpus:

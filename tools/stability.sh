@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long-run stability check (issue 9, a benchmark-style check, not a unit test): runs
+# Long-run stability check (a benchmark-style check, not a unit test): runs
 # scenes/stability-20k.toml (20,000 birds, one hour simulated) and scenes/stability-extreme.toml
 # (fov 360, B 0, k_avoid 10x, dt 10 ms) and reports, for each, whether the run finished with every
 # state finite (flock2 stops with exit code 1 and names the bird otherwise) and how far the birds

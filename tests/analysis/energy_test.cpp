@@ -1,4 +1,4 @@
-// The energy analysis (issue 4, deliverable 6): level-flight powers, the residual formulas,
+// The energy analysis: level-flight powers, the residual formulas,
 // flock means, the Reynolds speed floor, and the work-rate balance.
 #include "flock2/analysis/energy.hpp"
 
@@ -15,7 +15,9 @@ namespace {
 
 constexpr double kDt = 0.005;
 
-void step(testing::TestWorld& w) { w.world.stepSimulation(btScalar(kDt), 1, btScalar(kDt)); }
+void step(testing::TestWorld& w) {
+  w.world.stepSimulation(btScalar(kDt), 1, btScalar(kDt));
+}
 
 TEST(Energy, LevelFlightAtTenMetresPerSecond) {
   testing::TestWorld w;
@@ -23,8 +25,8 @@ TEST(Energy, LevelFlightAtTenMetresPerSecond) {
   flock.addBird({Vec3(0, 50, 0), Vec3(10, 0, 0)});
   step(w);
   const PowerTerms p = birdPowers(flock, 0, flock.snapshot().velocity[0], kDt);
-  EXPECT_NEAR(p.lift, 7.84, 0.01 * 7.84);   // |L| v = m g v
-  EXPECT_NEAR(p.drag, 2.37, 0.01 * 2.37);   // 1/2 rho v^3 A C_D = 2.375
+  EXPECT_NEAR(p.lift, 7.84, 0.01 * 7.84);  // |L| v = m g v
+  EXPECT_NEAR(p.drag, 2.37, 0.01 * 2.37);  // 1/2 rho v^3 A C_D = 2.375
   // F_res = thrust along the motion: P_accel = k_power^2 dt / m = 0.00352 W (the paper's
   // 0.0035), P_turn = 0 since thrust is along v (eq. 23).
   EXPECT_NEAR(p.accel, 0.2373 * 0.2373 * kDt / 0.08, 1e-6);
@@ -39,8 +41,8 @@ TEST(Energy, ResidualFormulasOfEquations26To29) {
   const Vec3 lift(0, 0.784, 0), drag(-0.2, 0, 0), gravity(0, -0.784, 0);
   const Vec3 residual(0.3, 0, 0.4);
   const Vec3 v(10, 0, 0);
-  const PowerTerms p = residualPowers(lift + drag + gravity + residual, lift, drag, gravity, v,
-                                      0.08, kDt);
+  const PowerTerms p =
+      residualPowers(lift + drag + gravity + residual, lift, drag, gravity, v, 0.08, kDt);
   const double dv_along = 0.3 * kDt / 0.08, dv_side = 0.4 * kDt / 0.08;
   EXPECT_NEAR(p.accel, 0.5 * dv_along, 1e-12);
   EXPECT_NEAR(p.turn, 0.5 * dv_side, 1e-12);
@@ -53,7 +55,8 @@ TEST(Energy, InducedPowerOfATurn) {
   // A level turn at 10 m/s with 9.8 m/s^2 centripetal: L = m g sqrt(2); the extra induced
   // power is 2 (L^2 - (m g)^2) / (rho v pi b^2).
   const double mg = 0.08 * 9.8;
-  const double expected = 2 * (2 * mg * mg - mg * mg) / (1.225 * 10 * std::numbers::pi * 0.38 * 0.38);
+  const double expected =
+      2 * (2 * mg * mg - mg * mg) / (1.225 * 10 * std::numbers::pi * 0.38 * 0.38);
   EXPECT_NEAR(inducedTurnPower(fp, Vec3(0, 0, 9.8), Vec3(10, 0, 0)), expected, 1e-12);
 }
 
@@ -71,7 +74,8 @@ TEST(Energy, FlockMeanIsTheMeanOfBirdMeans) {
   }
   const PowerTerms m = meter.flockMean();
   double lift = 0, turn = 0;
-  for (int i = 0; i < 3; ++i) lift += meter.birdMean(i).lift / 3, turn += meter.birdMean(i).induced_turn / 3;
+  for (int i = 0; i < 3; ++i)
+    lift += meter.birdMean(i).lift / 3, turn += meter.birdMean(i).induced_turn / 3;
   EXPECT_NEAR(m.lift, lift, 1e-12);
   EXPECT_NEAR(m.induced_turn, turn, 1e-12);
   EXPECT_EQ(meter.samples(), 200);
@@ -100,8 +104,10 @@ TEST(Energy, WorkOfTheForcesIsTheChangeOfKineticAndPotentialEnergy) {
     work += (t.flight.aero.thrust + t.flight.aero.drag + t.flight.aero.lift).dot(mid) * kDt;
   }
   const double de = energy() - e0;
-  std::printf("[measured] 3 s with a 115 deg turn: work of thrust+drag+lift %.5f J, "
-              "change of kinetic+potential energy %.5f J\n", work, de);
+  std::printf(
+      "[measured] 3 s with a 115 deg turn: work of thrust+drag+lift %.5f J, "
+      "change of kinetic+potential energy %.5f J\n",
+      work, de);
   EXPECT_NEAR(work, de, 0.01 * std::abs(de) + 1e-3);
 }
 

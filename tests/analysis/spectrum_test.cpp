@@ -1,4 +1,4 @@
-// The STFT and the event detector against signals with known spectra (issue 5, deliverable 6).
+// The STFT and the event detector against signals with known spectra.
 #include "flock2/analysis/spectrum.hpp"
 
 #include <gtest/gtest.h>
@@ -31,8 +31,9 @@ std::size_t argmax(const std::vector<double>& p, std::size_t from = 0) {
 
 TEST(Spectrum, TenHertzSinePeaksAtItsBin) {
   FlockSpectrum s(1, kRate, {});
-  const auto p = lastPower(s, 1, 600, [](std::size_t, double t) { return std::sin(2 * kPi * 10 * t); });
-  EXPECT_NEAR(s.binHz(), 0.390625, 1e-12);  // Appendix A: 0.39 Hz/bin
+  const auto p =
+      lastPower(s, 1, 600, [](std::size_t, double t) { return std::sin(2 * kPi * 10 * t); });
+  EXPECT_NEAR(s.binHz(), 0.390625, 1e-12);                         // Appendix A: 0.39 Hz/bin
   EXPECT_EQ(argmax(p), std::size_t(std::lround(10 / s.binHz())));  // bin 26 (25.6)
 }
 
@@ -79,7 +80,8 @@ TEST(Spectrum, FramesEveryHopAndTheSameOnAnyThreadCount) {
     b.add(x, k / kRate, 2);
   }
   ASSERT_EQ(a.frames().size(), std::size_t((700 - 512) / 8 + 1));
-  for (std::size_t f = 0; f < a.lastPower().size(); ++f) EXPECT_EQ(a.lastPower()[f], b.lastPower()[f]);
+  for (std::size_t f = 0; f < a.lastPower().size(); ++f)
+    EXPECT_EQ(a.lastPower()[f], b.lastPower()[f]);
 }
 
 TEST(SpectralEvents, FindsPlantedPeaksAndNoneInALine) {

@@ -1,4 +1,4 @@
-// The broadphase search against a brute-force reference (issue 3, deliverable 1).
+// The broadphase search against a brute-force reference.
 #include "flock2/bullet/broadphase_neighbours.hpp"
 
 #include <gtest/gtest.h>
@@ -62,7 +62,8 @@ TEST(BroadphaseNeighbours, AgreesExactlyWithBruteForceIncludingSeamsAndTheRadius
   box.wrap_x = box.wrap_z = true;
   // 7 neighbours, R = 10 m, fov 290 degrees; n_i counted in full, then capped at B = 20 (the
   // capped search first tries a smaller radius and must give the same answer).
-  for (const auto& [threads, cap] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{1, 20}, std::pair{2, 20}}) {
+  for (const auto& [threads, cap] :
+       {std::pair{1, 0}, std::pair{2, 0}, std::pair{1, 20}, std::pair{2, 20}}) {
     NeighbourParams params;
     params.count_cap = cap;
     params.visible_offset = true;

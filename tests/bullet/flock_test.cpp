@@ -1,4 +1,4 @@
-// The flight model flown in Bullet: analytic checks of the physics (issue 2, deliverable 5).
+// The flight model flown in Bullet: analytic checks of the physics.
 #include "flock2/bullet/flock.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,9 @@ constexpr double kDt = 0.005;  // Appendix A time step [s]
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
 
-void step(testing::TestWorld& w) { w.world.stepSimulation(btScalar(kDt), 1, btScalar(kDt)); }
+void step(testing::TestWorld& w) {
+  w.world.stepSimulation(btScalar(kDt), 1, btScalar(kDt));
+}
 
 TEST(Flock, LevelFlightHoldsSpeedAndHeightForAMinute) {
   testing::TestWorld w;
@@ -35,10 +37,10 @@ TEST(Flock, LevelFlightHoldsSpeedAndHeightForAMinute) {
     max_drift = std::max(max_drift, std::abs(flock.body(0).getCenterOfMassPosition().y() - 50.0));
   }
   const AeroForces& a = flock.telemetry(0).flight.aero;
-  std::printf("[measured] level 60 s: speed %.4f..%.4f m/s, height drift %.4f m, "
-              "P_lift %.3f W, P_drag %.3f W\n",
-              min_speed, max_speed, max_drift, a.lift.norm() * a.airspeed,
-              a.drag.norm() * a.airspeed);
+  std::printf(
+      "[measured] level 60 s: speed %.4f..%.4f m/s, height drift %.4f m, "
+      "P_lift %.3f W, P_drag %.3f W\n",
+      min_speed, max_speed, max_drift, a.lift.norm() * a.airspeed, a.drag.norm() * a.airspeed);
   EXPECT_GT(min_speed, 9.9);
   EXPECT_LT(max_speed, 10.1);
   EXPECT_LT(max_drift, 1.0);
@@ -81,8 +83,10 @@ TEST(Flock, OneOrFourSubstepsPerCallFlyTheSameTrajectory) {
     worst = std::max(worst, (four[n] - one[n]).norm());
     ++compared;
   }
-  std::printf("[measured] 1 vs 4 substeps over 60 s: max position difference %.3g m at %d "
-              "samples, path %.1f m\n", worst, compared, path);
+  std::printf(
+      "[measured] 1 vs 4 substeps over 60 s: max position difference %.3g m at %d "
+      "samples, path %.1f m\n",
+      worst, compared, path);
   EXPECT_GE(compared, 2900);
   EXPECT_LT(worst, 1e-3);
   EXPECT_GT(path, 500.0);  // it really flew
@@ -112,10 +116,10 @@ TEST(Flock, NinetyDegreeTurnCompletesBankedWithMomentumFromForcesOnly) {
   }
   const btVector3 v = flock.body(0).getLinearVelocity();
   const Vec3 dp = m * (Vec3(v.x(), v.y(), v.z()) - v0);
-  std::printf("[measured] 90 deg turn: within 2 deg at %.3f s, max bank %.1f deg, height lost "
-              "%.3f m, overshoot after %.2f deg, |m dv - sum F dt| = %.3g N s of |m dv| %.3g\n",
-              done, max_bank * kDeg, 50 - min_height, max_error * kDeg, (dp - impulse).norm(),
-              dp.norm());
+  std::printf(
+      "[measured] 90 deg turn: within 2 deg at %.3f s, max bank %.1f deg, height lost "
+      "%.3f m, overshoot after %.2f deg, |m dv - sum F dt| = %.3g N s of |m dv| %.3g\n",
+      done, max_bank * kDeg, 50 - min_height, max_error * kDeg, (dp - impulse).norm(), dp.norm());
   ASSERT_GT(done, 0);
   EXPECT_LT(done, 2.0);
   EXPECT_GT(max_bank, 20.0 / kDeg);  // a visible bank
@@ -168,9 +172,9 @@ TEST(Flock, WorldGravityIsLeftToTheCallersBodies) {
   w.world.addRigidBody(&rock);
   Flock flock(w.world, FlightParams{});
   flock.addBird({Vec3(0, 50, 10), Vec3(10, 0, 0)});
-  for (int i = 0; i < 200; ++i) step(w);  // 1 s
-  EXPECT_NEAR(rock.getLinearVelocity().y(), -10.0, 1e-3);                    // still falls
-  EXPECT_NEAR(flock.body(0).getCenterOfMassPosition().y(), 50.0, 0.01);     // bird still flies
+  for (int i = 0; i < 200; ++i) step(w);                                 // 1 s
+  EXPECT_NEAR(rock.getLinearVelocity().y(), -10.0, 1e-3);                // still falls
+  EXPECT_NEAR(flock.body(0).getCenterOfMassPosition().y(), 50.0, 0.01);  // bird still flies
   w.world.removeRigidBody(&rock);
 }
 

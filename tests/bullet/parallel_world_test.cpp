@@ -1,4 +1,4 @@
-// ParallelDynamicsWorld against Bullet's own btDiscreteDynamicsWorld (issue 8, deliverable 4).
+// ParallelDynamicsWorld against Bullet's own btDiscreteDynamicsWorld.
 #include "flock2/bullet/parallel_world.hpp"
 
 #include <gtest/gtest.h>
@@ -38,8 +38,8 @@ position = [0.0, 10.0, 0.0]
 // Every body's transform and velocities after `steps` steps of `world`, as raw bytes.
 // `touching` counts the steps on which some body touched another.
 template <typename World>
-std::vector<unsigned char> flyAndRecord(World& world, const Scene& scene, int threads,
-                                        int steps, int& touching) {
+std::vector<unsigned char> flyAndRecord(World& world, const Scene& scene, int threads, int steps,
+                                        int& touching) {
   auto inst = addSceneToWorld(world, scene, threads);
   touching = 0;
   for (int i = 0; i < steps; ++i) {

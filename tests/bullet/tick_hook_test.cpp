@@ -1,4 +1,4 @@
-// The flock coexists with tick callbacks the caller installed (issue 2, deliverable 4).
+// The flock coexists with tick callbacks the caller installed.
 #include <gtest/gtest.h>
 
 #include "bullet/test_world.hpp"

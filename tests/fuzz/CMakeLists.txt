@@ -1,4 +1,4 @@
-# libFuzzer drivers (issue 9), built only with -DFLOCK2_FUZZ=ON and clang (tools/fuzz.sh). The
+# libFuzzer drivers, built only with -DFLOCK2_FUZZ=ON and clang (tools/fuzz.sh). The
 # checks themselves are in fuzz_checks.cpp, which the test suite also runs on every input under
 # regressions/ (tests/fuzz/fuzz_regressions_test.cpp).
 foreach(harness scene mesh)

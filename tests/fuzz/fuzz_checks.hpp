@@ -1,5 +1,5 @@
 #pragma once
-// The checks of the fuzz harnesses (issue 9), shared by the libFuzzer drivers in tests/fuzz/ and
+// The checks of the fuzz harnesses, shared by the libFuzzer drivers in tests/fuzz/ and
 // by the test that replays every input under tests/fuzz/regressions/. Each returns normally for
 // an input the loaders handle (a result or their error type) and aborts when a property fails.
 

@@ -1,4 +1,4 @@
-// Every input the fuzzers found (and the seeds kept beside them) replays cleanly (issue 9):
+// Every input the fuzzers found (and the seeds kept beside them) replays cleanly:
 // tests/fuzz/regressions/scene/* through the scene checks, regressions/mesh/* through the mesh
 // checks. A check that fails aborts, which fails this test.
 #include <gtest/gtest.h>

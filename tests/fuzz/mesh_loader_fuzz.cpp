@@ -1,4 +1,4 @@
-// libFuzzer driver for the mesh loader (issue 9); the checks are in fuzz_checks.hpp.
+// libFuzzer driver for the mesh loader; the checks are in fuzz_checks.hpp.
 
 #include <cstddef>
 #include <cstdint>

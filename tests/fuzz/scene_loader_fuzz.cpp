@@ -1,4 +1,4 @@
-// libFuzzer driver for the scene loader (issue 9); the checks are in fuzz_checks.hpp.
+// libFuzzer driver for the scene loader; the checks are in fuzz_checks.hpp.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The off-screen renderer: birds land where the camera projection says, a blank scene is sky and
-// ground only, renders repeat exactly, bad sizes are errors (issue 7).
+// ground only, renders repeat exactly, bad sizes are errors.
 #include "flock2/render/renderer.hpp"
 
 #include <gtest/gtest.h>

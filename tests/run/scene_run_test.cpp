@@ -1,5 +1,5 @@
 // Whole runs: determinism across thread counts, reproduction from the resolved scene, and the
-// sanity of a 500-bird flock (issue 3, deliverable 6).
+// sanity of a 500-bird flock.
 #include "flock2/run/scene_run.hpp"
 
 #include <gtest/gtest.h>
@@ -121,9 +121,9 @@ count = 20
   const fs::path plain = scratch("summary-plain"), energy = scratch("summary-energy");
   runScene(parseScene(text, "inline.toml"), {plain, 1, {}});
   auto f = summary(plain);
-  for (const char* c : {"spectral_events", "event_energy", "low_band_energy", "high_band_energy",
-                        "P_mech_W", "P_turn_W", "induced_turn_W", "obstacle_collisions",
-                        "catches"}) {
+  for (const char* c :
+       {"spectral_events", "event_energy", "low_band_energy", "high_band_energy", "P_mech_W",
+        "P_turn_W", "induced_turn_W", "obstacle_collisions", "catches"}) {
     EXPECT_EQ(f[c], "NA") << c;
   }
   EXPECT_EQ(f["birds"], "20");

@@ -1,5 +1,5 @@
 // Every kind of bad scene fails before anything runs, naming file:line:column, the key and what
-// was expected (issue 3, deliverables 3 and 6).
+// was expected.
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/version.hpp"
 
@@ -140,8 +140,8 @@ TEST(SceneLoader, ModelsAndSteering) {
 }
 
 TEST(SceneLoader, PerceptionReadings) {
-  // The default reading (issue 15): integrating targets, the boundary term toward the flock
-  // centroid, avoidance at any distance.
+  // The default reading (docs/murmuration/readings.md): integrating targets, the boundary term
+  // toward the flock centroid, avoidance at any distance.
   const SocialParams d = parseScene(kMinimal, "t.toml").socialParams();
   EXPECT_EQ(d.targets, TargetReading::kIntegrating);
   EXPECT_EQ(d.boundary_centroid, BoundaryCentroid::kFlock);
@@ -234,7 +234,8 @@ TEST(SceneLoader, AnAngleThatLooksLikeRadiansIsAcceptedWithAWarning) {
             "test.toml:9:7: [social] fov: 5.06 degrees is less than 2 pi; angles are in degrees "
             "here (the default is 290.0); if you meant 5.06 rad, write 289.9");
   // Plausible degrees, and keys whose default is small, are not warned about.
-  EXPECT_TRUE(parseScene(std::string(kMinimal) + "[social]\nfov = 120\n", "t.toml").warnings.empty());
+  EXPECT_TRUE(
+      parseScene(std::string(kMinimal) + "[social]\nfov = 120\n", "t.toml").warnings.empty());
   EXPECT_TRUE(parseScene(std::string(kMinimal).replace(std::string(kMinimal).find("count"), 0,
                                                        "heading = 3\n"),
                          "t.toml")

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "flock2/bullet/demand_chain.hpp"
+#include "flock2/social/social_terms.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -75,6 +76,45 @@ TEST(Flock2Perception, APeripheralBirdTurnsTowardTheFlockOrTheVisibleCentroid) {
   // A bird that sees B or more is not peripheral under either reading.
   f.neighbours.visible[0] = 20;
   EXPECT_EQ(f.demandOfBird0().yaw, 0.0);
+}
+
+TEST(Flock2Perception, UnderTheCentralityWeightAnEdgeBirdIsPulledAndAnInteriorOneIsNot) {
+  // Bird 0 at the origin; its neighbours 1 and 2 both ahead-right (an edge bird), or 3 and 4 on
+  // opposite sides (inside). The flock's centroid is far behind-left.
+  std::vector<Vec3> positions = {Vec3(0, 50, 0), Vec3(5, 50, 3), Vec3(5, 50, 7), Vec3(0, 50, 4),
+                                 Vec3(0, 50, -4)};
+  for (int k = 0; k < 20; ++k) positions.push_back(Vec3(-60, 50, -60));
+  Fixture f(positions);
+  f.params.boundary = 0.1;
+  f.params.boundary_weight = BoundaryWeight::kCentrality;
+  f.neighbours.visible[0] = 500;  // many seen: the count reading would not act at all
+  f.neighbours.count[0] = 2;
+  f.neighbours.nearest[0][0] = 1;
+  f.neighbours.nearest[0][1] = 2;
+  const Vec3 c = flockCentroid(f.snapshot.position, f.box);
+  const double to_flock = std::atan2(c.z(), c.x());
+  const Vec3 unit_sum = Vec3(5, 0, 3).normalized() + Vec3(5, 0, 7).normalized();
+  const double c_edge = unit_sum.norm() / 2;  // 0.96: nearly every neighbour on one side
+  EXPECT_NEAR(c_edge, centrality(unit_sum, 2), 1e-15);
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.1 * c_edge * c_edge * to_flock, 1e-12);
+  // With a floor, the weight rises from 0 at the floor to k_bound at C = 1.
+  f.params.centrality_floor = 0.35;
+  const double x = (c_edge - 0.35) / 0.65;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.1 * x * x * to_flock, 1e-12);
+  f.params.centrality_floor = c_edge;  // at the floor itself: no pull
+  EXPECT_EQ(f.demandOfBird0().yaw, 0.0);
+  f.params.centrality_floor = 0.0;
+  // Neighbours on opposite sides: C = 0, no pull.
+  f.neighbours.nearest[0][0] = 3;
+  f.neighbours.nearest[0][1] = 4;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-15);
+  // A bird that sees nobody is all edge: the full k_bound.
+  f.neighbours.count[0] = 0;
+  f.neighbours.visible[0] = 0;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.1 * to_flock, 1e-12);
+  // The count reading, for comparison: nobody seen, n_i = 0 < B, weight k_bound too.
+  f.params.boundary_weight = BoundaryWeight::kCount;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.1 * to_flock, 1e-12);
 }
 
 // A chain term that asks every bird for a constant right turn [rad].

@@ -1,4 +1,4 @@
-// Predators and prey in one world: escape and pursuit (issue 6).
+// Predators and prey in one world: escape and pursuit.
 #include "flock2/world/hunter.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Obstacles: ray and distance queries, and avoidance flown in Bullet (issue 6).
+// Obstacles: ray and distance queries, and avoidance flown in Bullet.
 #include "flock2/world/obstacle_field.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Mesh files: every bad file is a MeshError naming it; degenerate triangles never crash (issue 6).
+// Mesh files: every bad file is a MeshError naming it; degenerate triangles never crash.
 #include "flock2/world/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -110,13 +110,15 @@ TEST(TriangleMesh, APlyHeaderWithAnUnknownLineIsAnErrorNotAHang) {
 // Found by tools/fuzz.sh mesh: this PLY makes assimp 5.2.5 abort in an ai_assert of its
 // triangulation. The import runs in a child process, so it is an error here, not a crash.
 TEST(TriangleMesh, AFileThatCrashesAssimpIsAnError) {
-  std::ifstream in(fs::path(FLOCK2_SOURCE_DIR) / "tests/fuzz/regressions/mesh/ply-triangulate-assert",
-                   std::ios::binary);
+  std::ifstream in(
+      fs::path(FLOCK2_SOURCE_DIR) / "tests/fuzz/regressions/mesh/ply-triangulate-assert",
+      std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(bytes.empty());
   const fs::path bad = write("assert.ply", bytes.substr(1));  // the fuzz input's format byte off
-  EXPECT_EQ(errorOf(bad), bad.string() + ": assimp crashed reading the file (signal 6); the "
-                                         "file is malformed");
+  EXPECT_EQ(errorOf(bad), bad.string() +
+                              ": assimp crashed reading the file (signal 6); the "
+                              "file is malformed");
 }
 
 TEST(TriangleMesh, NonFiniteVerticesAreRejected) {

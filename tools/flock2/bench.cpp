@@ -28,8 +28,11 @@ namespace flock2::cli {
 namespace {
 
 // Spawn densities [birds/m^3] of the two layouts: sparse sees about 19 birds within R = 10 m
-// in its field of view, dense about 150 (the settled murmuration's "100+", issue 8).
-double layoutDensity(const std::string& layout) { return layout == "dense" ? 0.04 : 0.005; }
+// in its field of view, dense about 150 (a settled murmuration's "100+"; docs/design.md,
+// "Acceptance targets").
+double layoutDensity(const std::string& layout) {
+  return layout == "dense" ? 0.04 : 0.005;
+}
 
 // The benchmark scene: paper parameters, `birds` birds uniform in a box of the layout's density
 // (at most 130 m tall), level with random headings.
@@ -50,7 +53,8 @@ max = [150.0, 150.0, 150.0]
 shape = "box"
 center = [0.0, 75.0, 0.0]
 heading_spread = 360.0
-size = [)" + std::to_string(side) + ", " + std::to_string(height) + ", " + std::to_string(side) +
+size = [)" + std::to_string(side) +
+                           ", " + std::to_string(height) + ", " + std::to_string(side) +
                            "]\ncount = " + std::to_string(birds) + "\n";
   return parseScene(text, "bench");
 }
@@ -92,7 +96,8 @@ std::string cpuModel() {
   return "unknown";
 }
 
-// Wall time per Bullet BT_PROFILE zone, through Bullet's custom zone hooks (bullet-notes 4):
+// Wall time per Bullet BT_PROFILE zone, through Bullet's custom zone hooks (docs/design.md,
+// "Measured facts about Bullet 3.24"):
 // zones nest, so each keeps its start on a stack; only the bench installs these.
 struct ZoneTimes {
   std::vector<std::pair<const char*, std::chrono::steady_clock::time_point>> open;
@@ -131,12 +136,13 @@ int runBench(const BenchOptions& o) {
   const int threads = o.threads > 0 ? o.threads : omp_get_num_procs();
   gDbvtMargin = btScalar(o.dbvt_margin);
   const std::string cpu = cpuModel();
-  std::printf("flock2 bench %s: %d settle + %d timed steps at dt 5 ms, %d threads, dbvt margin "
-              "%.2f m, %s\n",
-              kVersion, o.settle_steps, o.steps, threads, double(gDbvtMargin), cpu.c_str());
-  std::printf("%8s %7s %7s %9s %9s %11s %11s %9s %8s %13s %9s %9s\n", "model", "layout",
-              "birds", "ms/step", "bullet", "neighbours", "perception", "flight", "other",
-              "bird-steps/s", "peak MB", "B/bird");
+  std::printf(
+      "flock2 bench %s: %d settle + %d timed steps at dt 5 ms, %d threads, dbvt margin "
+      "%.2f m, %s\n",
+      kVersion, o.settle_steps, o.steps, threads, double(gDbvtMargin), cpu.c_str());
+  std::printf("%8s %7s %7s %9s %9s %11s %11s %9s %8s %13s %9s %9s\n", "model", "layout", "birds",
+              "ms/step", "bullet", "neighbours", "perception", "flight", "other", "bird-steps/s",
+              "peak MB", "B/bird");
   std::ofstream csv;
   if (!o.csv.empty()) {
     const bool fresh = !std::filesystem::exists(o.csv);
@@ -155,64 +161,65 @@ int runBench(const BenchOptions& o) {
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
   for (const std::string& model : o.models)
-  for (const std::string& layout : o.layouts)
-  for (int n : o.birds) {
-    const Scene scene = benchScene(n, layout, model);
-    const long long heap_before = heapOutsideBullet();
-    btDefaultCollisionConfiguration config;
-    btCollisionDispatcher dispatcher(&config);
-    btDbvtBroadphase broadphase;
-    btSequentialImpulseConstraintSolver solver;
-    ParallelDynamicsWorld world(&dispatcher, &broadphase, &solver, &config, threads);
-    auto inst = addSceneToWorld(world, scene, threads);
-    const float dt = float(scene.simulation.dt);
-    for (int i = 0; i < o.settle_steps; ++i) world.stepSimulation(dt, 1, dt);
-    btEnterProfileZoneFunc* const bullet_enter = btGetCurrentEnterProfileZoneFunc();
-    btLeaveProfileZoneFunc* const bullet_leave = btGetCurrentLeaveProfileZoneFunc();
-    if (o.bullet_zones) {
-      g_zones = ZoneTimes{};
-      btSetCustomEnterProfileZoneFunc(enterZone);
-      btSetCustomLeaveProfileZoneFunc(leaveZone);
-    }
-    const StageTimes before = inst->flock().stageTimes();
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < o.steps; ++i) world.stepSimulation(dt, 1, dt);
-    const double total = elapsed(start);
-    if (o.bullet_zones) {
-      btSetCustomEnterProfileZoneFunc(bullet_enter);
-      btSetCustomLeaveProfileZoneFunc(bullet_leave);
-    }
-    const StageTimes& after = inst->flock().stageTimes();
-    const double per = 1e3 / o.steps;
-    const double neighbours = per * (after.neighbours - before.neighbours);
-    const double perception = per * (after.perceive - before.perceive);
-    const double flight = per * (after.fly - before.fly);
-    const double other = per * (after.gather - before.gather + after.wrap - before.wrap);
-    const double step = per * total;
-    const double bullet = step - neighbours - perception - flight - other;
-    const double rate = double(n) * o.steps / total;
-    const double peak = peakMegabytes();
-    // The flock's, the search's and the perception's arrays, grown in set-up and settling.
-    const double per_bird = double(heapOutsideBullet() - heap_before) / n;
-    std::printf("%8s %7s %7d %9.2f %9.2f %11.2f %11.2f %9.2f %8.2f %13.3g %9.0f %9.0f\n",
-                model.c_str(), layout.c_str(), n, step, bullet, neighbours, perception, flight,
-                other, rate, peak, per_bird);
-    if (o.bullet_zones) {
-      std::printf("    Bullet zones, ms per step (the flock's pre-tick work is inside "
-                  "internalSingleStepSimulation, not in a zone):\n");
-      for (const auto& [zone, t] : g_zones.total) {
-        std::printf("      %-40s %8.3f\n", zone.c_str(), 1e3 * t / o.steps);
+    for (const std::string& layout : o.layouts)
+      for (int n : o.birds) {
+        const Scene scene = benchScene(n, layout, model);
+        const long long heap_before = heapOutsideBullet();
+        btDefaultCollisionConfiguration config;
+        btCollisionDispatcher dispatcher(&config);
+        btDbvtBroadphase broadphase;
+        btSequentialImpulseConstraintSolver solver;
+        ParallelDynamicsWorld world(&dispatcher, &broadphase, &solver, &config, threads);
+        auto inst = addSceneToWorld(world, scene, threads);
+        const float dt = float(scene.simulation.dt);
+        for (int i = 0; i < o.settle_steps; ++i) world.stepSimulation(dt, 1, dt);
+        btEnterProfileZoneFunc* const bullet_enter = btGetCurrentEnterProfileZoneFunc();
+        btLeaveProfileZoneFunc* const bullet_leave = btGetCurrentLeaveProfileZoneFunc();
+        if (o.bullet_zones) {
+          g_zones = ZoneTimes{};
+          btSetCustomEnterProfileZoneFunc(enterZone);
+          btSetCustomLeaveProfileZoneFunc(leaveZone);
+        }
+        const StageTimes before = inst->flock().stageTimes();
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < o.steps; ++i) world.stepSimulation(dt, 1, dt);
+        const double total = elapsed(start);
+        if (o.bullet_zones) {
+          btSetCustomEnterProfileZoneFunc(bullet_enter);
+          btSetCustomLeaveProfileZoneFunc(bullet_leave);
+        }
+        const StageTimes& after = inst->flock().stageTimes();
+        const double per = 1e3 / o.steps;
+        const double neighbours = per * (after.neighbours - before.neighbours);
+        const double perception = per * (after.perceive - before.perceive);
+        const double flight = per * (after.fly - before.fly);
+        const double other = per * (after.gather - before.gather + after.wrap - before.wrap);
+        const double step = per * total;
+        const double bullet = step - neighbours - perception - flight - other;
+        const double rate = double(n) * o.steps / total;
+        const double peak = peakMegabytes();
+        // The flock's, the search's and the perception's arrays, grown in set-up and settling.
+        const double per_bird = double(heapOutsideBullet() - heap_before) / n;
+        std::printf("%8s %7s %7d %9.2f %9.2f %11.2f %11.2f %9.2f %8.2f %13.3g %9.0f %9.0f\n",
+                    model.c_str(), layout.c_str(), n, step, bullet, neighbours, perception, flight,
+                    other, rate, peak, per_bird);
+        if (o.bullet_zones) {
+          std::printf(
+              "    Bullet zones, ms per step (the flock's pre-tick work is inside "
+              "internalSingleStepSimulation, not in a zone):\n");
+          for (const auto& [zone, t] : g_zones.total) {
+            std::printf("      %-40s %8.3f\n", zone.c_str(), 1e3 * t / o.steps);
+          }
+        }
+        std::fflush(stdout);
+        if (csv) {
+          csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin
+              << ',' << model << ',' << layout << ',' << n << ',' << o.settle_steps << ','
+              << o.steps << ',' << step << ',' << bullet << ',' << neighbours << ',' << perception
+              << ',' << flight << ',' << other << ',' << rate << ',' << peak << ',' << per_bird
+              << '\n';
+        }
       }
-    }
-    std::fflush(stdout);
-    if (csv) {
-      csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin << ','
-          << model << ',' << layout << ',' << n << ','
-          << o.settle_steps << ',' << o.steps << ',' << step << ',' << bullet << ','
-          << neighbours << ',' << perception << ',' << flight << ',' << other << ',' << rate
-          << ',' << peak << ',' << per_bird << '\n';
-    }
-  }
   return 0;
 }
 

@@ -1,4 +1,4 @@
-// flock2: the command-line front end. Subcommands grow with the issues; `demo` flies a few
+// flock2: the command-line front end. Subcommands grow with the project; `demo` flies a few
 // birds through scripted turns.
 #include <CLI/CLI.hpp>
 

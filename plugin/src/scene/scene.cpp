@@ -32,6 +32,8 @@ SocialParams Scene::socialParams() const {
   p.targets = targets == "integrating" ? TargetReading::kIntegrating : TargetReading::kLiteral;
   p.boundary_centroid =
       boundary_centroid == "visible" ? BoundaryCentroid::kVisible : BoundaryCentroid::kFlock;
+  p.boundary_weight =
+      boundary_weight == "centrality" ? BoundaryWeight::kCentrality : BoundaryWeight::kCount;
   p.integrator.max_heading_error = max_heading_error_deg * kRadPerDeg;
   p.integrator.pitch_min = pitch_target_min_deg * kRadPerDeg;
   p.integrator.pitch_max = pitch_target_max_deg * kRadPerDeg;
@@ -49,7 +51,6 @@ PeriodicBox Scene::periodicBox() const {
 AltitudeLimits Scene::altitudeLimits() const {
   return {world.ground ? world.ground_height : world.min.y(), world.max.y()};
 }
-
 
 FlightParams Scene::predatorFlightParams() const {
   FlightParams p = predator_flight;

@@ -389,6 +389,8 @@ void readSocial(TableReader& r, Scene& s) {
   r.number("avoid_floor", p.avoid_floor, above(0), " m");
   r.number("avoid_radius", p.avoid_radius, atLeast(0), " m");
   r.choice("boundary_centroid", s.boundary_centroid, {"flock", "visible"});
+  r.choice("boundary_weight", s.boundary_weight, {"count", "centrality"});
+  r.number("centrality_floor", p.centrality_floor, {0, 1, false, true}, "");
   r.number("ground_band", p.ground_band, atLeast(0), " m");
   r.number("ground_strength", p.ground_strength, atLeast(0), " rad");
   r.number("ceiling_band", p.ceiling_band, atLeast(0), " m");
@@ -955,6 +957,8 @@ std::string resolvedSceneToml(const Scene& s) {
   num("avoid_floor", p.avoid_floor);
   num("avoid_radius", p.avoid_radius);
   text("boundary_centroid", s.boundary_centroid);
+  text("boundary_weight", s.boundary_weight);
+  num("centrality_floor", s.social.centrality_floor);
   num("ground_band", p.ground_band);
   num("ground_strength", p.ground_strength);
   num("ceiling_band", p.ceiling_band);

@@ -81,6 +81,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       sum.pitch += t.pitch;
     };
     const int k = nb.count[i];
+    Vec3 unit_sum = Vec3::Zero();  // of the unit vectors to the k nearest (centrality)
     if (k > 0) {
       const auto& list = nb.nearest[i];
       const Vec3 to_nearest = box_.displacement(pos, s.position[list[0]]);
@@ -90,7 +91,10 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       Vec3 mean_velocity = Vec3::Zero(), mean_offset = Vec3::Zero();
       for (int m = 0; m < k; ++m) {
         mean_velocity += s.velocity[list[m]];
-        mean_offset += box_.displacement(pos, s.position[list[m]]);
+        const Vec3 offset = box_.displacement(pos, s.position[list[m]]);
+        mean_offset += offset;
+        const double d = offset.norm();
+        if (d > 0) unit_sum += offset / d;
       }
       add(alignmentTerm(q, mean_velocity / k, p.align));
       add(cohesionTerm(q, mean_offset / k, p.cohesion));
@@ -99,9 +103,15 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
     const Vec3 to_centre = p.boundary_centroid == BoundaryCentroid::kVisible
                                ? nb.visible_offset[i]
                                : box_.displacement(pos, centroid_);
-    const TurnDemand bound = boundaryTerm(q, to_centre, visible, p.boundary_size, p.boundary);
-    boundary_active_[i] = boundaryWeight(visible, p.boundary_size, p.boundary) > 0 ? 1 : 0;
-    add(bound);
+    double weight = 0.0;
+    if (p.boundary_weight == BoundaryWeight::kCentrality) {
+      weight = centralityBoundaryWeight(centrality(unit_sum, k), p.boundary, p.centrality_floor);
+      boundary_active_[i] = weight >= 0.5 * p.boundary && p.boundary > 0 ? 1 : 0;  // C >= 0.71
+    } else {
+      weight = boundaryWeight(visible, p.boundary_size, p.boundary);
+      boundary_active_[i] = weight > 0 ? 1 : 0;
+    }
+    add(boundaryTermAt(q, to_centre, weight));
     add(altitudeTerm(frame, motion, pos.y() - limits_.ground, limits_.ceiling - pos.y(),
                      p.ground_band, p.ground_strength, p.ceiling_band, p.ceiling_strength));
     demands[i] = onSphere(sum);

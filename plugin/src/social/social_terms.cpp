@@ -17,7 +17,9 @@ TurnDemand seenFrom(const Quat& q, const Vec3& world_direction) {
 }
 
 namespace {
-TurnDemand scaled(TurnDemand d, double k) { return {k * d.yaw, k * d.pitch}; }
+TurnDemand scaled(TurnDemand d, double k) {
+  return {k * d.yaw, k * d.pitch};
+}
 }  // namespace
 
 TurnDemand avoidanceTerm(const Quat& q, const Vec3& to_nearest, double k_avoid, double floor) {
@@ -40,13 +42,26 @@ double boundaryWeight(int visible, double boundary_size, double k_bound) {
 
 TurnDemand boundaryTerm(const Quat& q, const Vec3& to_flock_centroid, int visible,
                         double boundary_size, double k_bound) {
-  const double w = boundaryWeight(visible, boundary_size, k_bound);
-  return w == 0.0 ? TurnDemand{} : scaled(seenFrom(q, to_flock_centroid), w);
+  return boundaryTermAt(q, to_flock_centroid, boundaryWeight(visible, boundary_size, k_bound));
 }
 
-TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion, double height,
-                        double depth, double ground_band, double ground_strength,
-                        double ceiling_band, double ceiling_strength) {
+double centrality(const Vec3& unit_sum, int count) {
+  return count > 0 ? std::min(1.0, unit_sum.norm() / count) : 1.0;
+}
+
+double centralityBoundaryWeight(double c, double k_bound, double floor) {
+  if (!(c > floor)) return 0.0;
+  const double x = (c - floor) / (1.0 - floor);
+  return k_bound * x * x;
+}
+
+TurnDemand boundaryTermAt(const Quat& q, const Vec3& to_centre, double weight) {
+  return weight == 0.0 ? TurnDemand{} : scaled(seenFrom(q, to_centre), weight);
+}
+
+TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion, double height, double depth,
+                        double ground_band, double ground_strength, double ceiling_band,
+                        double ceiling_strength) {
   double pitch = 0.0;  // positive = toward the sky
   if (ground_band > 0 && height < ground_band) {
     pitch += ground_strength * (1.0 - std::max(height, 0.0) / ground_band);

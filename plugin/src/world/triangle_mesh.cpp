@@ -13,8 +13,8 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -34,9 +34,9 @@ constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdentica
 // The triangles of every triangle mesh of a scene, joined, as assimp gives them: checked for
 // nothing yet (the parent process checks, see validate()).
 struct RawMesh {
-  std::vector<float> vertices;          // x, y, z per vertex
-  std::vector<std::uint32_t> indices;   // three per triangle; kBadIndex: out of range
-  std::uint64_t triangles = 0;          // triangle faces in the file
+  std::vector<float> vertices;         // x, y, z per vertex
+  std::vector<std::uint32_t> indices;  // three per triangle; kBadIndex: out of range
+  std::uint64_t triangles = 0;         // triangle faces in the file
 };
 constexpr std::uint32_t kBadIndex = 0xffffffffu;
 
@@ -49,7 +49,8 @@ RawMesh extract(const aiScene* scene) {
     if (raw.triangles > kMaxMeshTriangles) return raw;  // the parent reports it
     const std::size_t base = raw.vertices.size() / 3;
     for (unsigned v = 0; v < in->mNumVertices; ++v) {
-      raw.vertices.insert(raw.vertices.end(), {in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z});
+      raw.vertices.insert(raw.vertices.end(),
+                          {in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z});
     }
     for (unsigned f = 0; f < in->mNumFaces; ++f) {
       const aiFace& face = in->mFaces[f];
@@ -190,7 +191,8 @@ RawMesh importIsolated(const std::function<const aiScene*(Assimp::Importer&)>& r
     } else {
       const RawMesh raw = extract(scene);
       const char status = 0;
-      (void)(writeAll(fds[1], &status, 1) && writeAll(fds[1], &raw.triangles, sizeof raw.triangles) &&
+      (void)(writeAll(fds[1], &status, 1) &&
+             writeAll(fds[1], &raw.triangles, sizeof raw.triangles) &&
              writeVector(fds[1], raw.vertices) && writeVector(fds[1], raw.indices));
     }
     ::close(fds[1]);
@@ -217,7 +219,8 @@ RawMesh importIsolated(const std::function<const aiScene*(Assimp::Importer&)>& r
   if (message.empty()) throw MeshError(name + ": the mesh reader stopped without an answer");
   if (message[0] == 1) {
     const std::string error = message.substr(1);
-    throw MeshError(name + ": " + (error.empty() ? std::string("assimp could not read it") : error));
+    throw MeshError(name + ": " +
+                    (error.empty() ? std::string("assimp could not read it") : error));
   }
   RawMesh raw;
   std::size_t pos = 1;
@@ -230,7 +233,7 @@ RawMesh importIsolated(const std::function<const aiScene*(Assimp::Importer&)>& r
   return raw;
 }
 
-// The formats this project reads (issue 6): OBJ, glTF/GLB, STL, PLY, FBX. Others are refused,
+// The formats this project reads: OBJ, glTF/GLB, STL, PLY, FBX. Others are refused,
 // which keeps the rest of assimp's importers out of reach of untrusted files.
 bool supportedFormat(std::string ext) {
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -306,10 +309,11 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& path, double timeout_
   }
   // From the file itself, so a glTF's buffers and an OBJ's materials resolve beside it.
   const std::string file = path.string();
-  return validate(importIsolated(
-                      [&](Assimp::Importer& importer) { return importer.ReadFile(file, kImportFlags); },
-                      name, timeout_seconds),
-                  name);
+  return validate(
+      importIsolated(
+          [&](Assimp::Importer& importer) { return importer.ReadFile(file, kImportFlags); }, name,
+          timeout_seconds),
+      name);
 }
 
 }  // namespace flock2

@@ -18,7 +18,8 @@ struct FieldReference {
   const char* source;     ///< paper, and table or figure
   /// How the range was made and how far this project could check the value against the paper
   /// itself: "abstract" (read), "secondary" (a compilation quoting the paper, not checked here
-  /// against the full text), "guide" (the project's brief).
+  /// against the full text), "project target" (the project's own targets; docs/design.md,
+  /// "Acceptance targets").
   const char* basis;
 };
 

@@ -10,14 +10,14 @@ namespace flock2 {
 
 /// Settings of the STFT and its bands (paper section 3.2, Appendix A).
 struct SpectrumParams {
-  int window = 512;        ///< N, samples per transform (Appendix A: 512 bins)
+  int window = 512;  ///< N, samples per transform (Appendix A: 512 bins)
   /// Samples between transforms. Ours: 8 (the author's plot column). A frame every 40 ms at
   /// dt 5 ms; 1 would transform every step at 8x the cost for the same spectra, finer in time.
   int hop = 8;
-  double se_limit = 50.0;   ///< SE(t) sums bins with 0 < f < this [Hz] (eq. 33)
-  double low_band = 25.0;   ///< low band: 0 < f < this [Hz] (Appendix B)
-  double high_lo = 75.0;    ///< high band: high_lo <= f < high_hi [Hz] (Appendix B)
-  double high_hi = 100.0;   ///< [Hz]
+  double se_limit = 50.0;  ///< SE(t) sums bins with 0 < f < this [Hz] (eq. 33)
+  double low_band = 25.0;  ///< low band: 0 < f < this [Hz] (Appendix B)
+  double high_lo = 75.0;   ///< high band: high_lo <= f < high_hi [Hz] (Appendix B)
+  double high_hi = 100.0;  ///< [Hz]
 };
 
 /// One transform of the flock: when, and the band sums of F_total(f, t).
@@ -63,9 +63,9 @@ class FlockSpectrum {
   long count_ = 0;
   double time_ = 0;
   std::vector<double> hann_;
-  void* plan_ = nullptr;      // fftw_plan
-  std::vector<double*> in_;   // per thread, fftw_malloc'd
-  std::vector<void*> out_;    // per thread, fftw_complex*
+  void* plan_ = nullptr;        // fftw_plan
+  std::vector<double*> in_;     // per thread, fftw_malloc'd
+  std::vector<void*> out_;      // per thread, fftw_complex*
   std::vector<double> blocks_;  // per block of birds: partial sums of |X|^2
   std::vector<double> total_;
   std::vector<SpectrumFrame> frames_;
@@ -86,11 +86,12 @@ struct SpectralEvents {
 };
 
 /// Finds events in `frames` from `start_time` on: SE is smoothed with a centred 5-frame moving
-/// average (narrower, still centred, at the two ends); a straight trend line is fitted to it by least squares; an event is a local maximum
-/// of the smoothed SE (greater than its left neighbour, not less than its right) that lies more
-/// than `threshold` (0.01 for Fig. 8, 0.03 for Appendix B) above the line, relative to the line.
-/// (The paper's "positive curvature" peaks; the author's program used a 5-point shape test and an
-/// absolute threshold on a dB scale instead, notes/flock2-reference.md 7.4.)
+/// average (narrower, still centred, at the two ends); a straight trend line is fitted to it by
+/// least squares; an event is a local maximum of the smoothed SE (greater than its left neighbour,
+/// not less than its right) that lies more than `threshold` (0.01 for Fig. 8, 0.03 for Appendix B)
+/// above the line, relative to the line. (The paper's "positive curvature" peaks; the author's
+/// program used a 5-point shape test and an absolute threshold on a dB scale instead;
+/// docs/design.md, "The author's program".)
 SpectralEvents findSpectralEvents(const std::vector<SpectrumFrame>& frames, double start_time,
                                   double threshold);
 

@@ -1,5 +1,6 @@
 #pragma once
-// Neighbour search through Bullet's own broadphase (notes/bullet-notes.md section 3).
+// Neighbour search through Bullet's own broadphase (docs/design.md, "Bullet rules" and
+// "Measured facts about Bullet 3.24").
 
 #include <cstdint>
 #include <span>
@@ -86,12 +87,12 @@ class BroadphaseNeighbourSearch {
   NeighbourParams params_;
   PeriodicBox box_;
   double cos_half_fov_;
-  double block_;                          // block edge [m]
-  double cell_;                           // cell edge [m]
-  std::vector<std::uint64_t> keys_;       // (block << 32 | bird) per bird, sorted
-  std::vector<std::int32_t> block_start_; // first entry of keys_ of each block, then the end
-  std::vector<float> first_radius_;       // per bird: radius of the capped first pass [m]
-  std::vector<Scratch> scratch_;          // one per thread
+  double block_;                           // block edge [m]
+  double cell_;                            // cell edge [m]
+  std::vector<std::uint64_t> keys_;        // (block << 32 | bird) per bird, sorted
+  std::vector<std::int32_t> block_start_;  // first entry of keys_ of each block, then the end
+  std::vector<float> first_radius_;        // per bird: radius of the capped first pass [m]
+  std::vector<Scratch> scratch_;           // one per thread
   std::vector<const btBroadphaseProxy*> proxies_;  // bird -> its proxy, as last seen
   std::vector<int> ids_;                           // bird -> its proxy's unique id
   std::vector<std::int32_t> bird_of_id_;           // proxy unique id -> bird, or -1

@@ -25,7 +25,7 @@ inline constexpr int kBirdGroup = 1 << 6;
 
 /// Where and how fast a new bird starts. It starts wings level, nose along its velocity.
 struct BirdSpawn {
-  Vec3 position = Vec3::Zero();  ///< [m]
+  Vec3 position = Vec3::Zero();   ///< [m]
   Vec3 velocity{10.0, 0.0, 0.0};  ///< [m/s], must not be vertical or zero (v_init: Appendix A)
 };
 
@@ -41,26 +41,28 @@ struct StageTimes {
 
 /// How a flock's birds are moved.
 enum class Steering {
-  /// Flock2 as this project models it (DESIGN.md 4.3): lift, drag, thrust and gravity as forces
-  /// and a torque toward the attitude that realises the turn demand. The default.
+  /// Flock2 as this project models it (docs/design.md, "The torque-driven flight model"): lift,
+  /// drag, thrust and gravity as forces and a torque toward the attitude that realises the turn
+  /// demand. The default.
   kTorque,
-  /// Comparison mode (DESIGN.md 4.4): the author's program turns birds by rotating the velocity
-  /// vector directly. Each substep the velocity is rotated by the demand (paper eqs. 17-19, the
-  /// one velocity write of the project), then lift, drag, thrust and gravity act as forces and
-  /// the torque holds the attitude that carries the weight along the new direction.
+  /// Comparison mode (docs/design.md, "Reading the paper's perception equations"): the author's
+  /// program turns birds by rotating the velocity vector directly. Each substep the velocity is
+  /// rotated by the demand (paper eqs. 17-19, the one velocity write of the project), then lift,
+  /// drag, thrust and gravity act as forces and the torque holds the attitude that carries the
+  /// weight along the new direction.
   kKinematic,
-  /// Force-based models (the Reynolds baseline, DESIGN.md 4.5): the SocialForceSource's force
+  /// Force-based models (docs/design.md, "The Reynolds baseline"): the SocialForceSource's force
   /// moves the bird, plus a force holding the speed inside [force_min_speed, max_speed]; no
   /// aerodynamics or gravity act; a torque keeps the body along the velocity, wings level.
   kForces,
 };
 
-/// The first non-finite value the flock met (DESIGN.md 10: never silent NaNs).
+/// The first non-finite value the flock met (never silent NaNs; docs/design.md, "Reliability").
 struct FlockFault {
   bool set = false;
-  std::size_t bird = 0;   ///< lowest bird index that went bad in that substep
-  long substep = 0;       ///< substep number (0 = the first)
-  double time = 0;        ///< simulated time at the start of that substep [s]
+  std::size_t bird = 0;       ///< lowest bird index that went bad in that substep
+  long substep = 0;           ///< substep number (0 = the first)
+  double time = 0;            ///< simulated time at the start of that substep [s]
   const char* quantity = "";  ///< "position", "velocity", "orientation", "angular velocity",
                               ///< "force" or "torque": the first bad one, in that order
   /// "non-finite torque of bird 12 at step 345 (t = 1.725 s)".
@@ -69,19 +71,20 @@ struct FlockFault {
 
 /// What the flock computed for one bird in the last substep.
 struct BirdTelemetry {
-  FlightOutput flight;                      ///< forces, torque, commanded attitude (kForces: only
-                                            ///< force and torque are set)
-  TurnDemand demand;                        ///< the turn demand it flew
+  FlightOutput flight;                       ///< forces, torque, commanded attitude (kForces: only
+                                             ///< force and torque are set)
+  TurnDemand demand;                         ///< the turn demand it flew
   Vec3 angular_acceleration = Vec3::Zero();  ///< (omega - omega_prev) / dt from the body [rad/s^2]
-  Vec3 velocity = Vec3::Zero();       ///< velocity the forces were computed for [m/s] (kinematic:
-                                      ///< after the rotation)
-  Vec3 social_force = Vec3::Zero();   ///< kForces: the model's social force [N]
-  Vec3 speed_force = Vec3::Zero();    ///< kForces: the force that held the speed band [N]
+  Vec3 velocity = Vec3::Zero();      ///< velocity the forces were computed for [m/s] (kinematic:
+                                     ///< after the rotation)
+  Vec3 social_force = Vec3::Zero();  ///< kForces: the model's social force [N]
+  Vec3 speed_force = Vec3::Zero();   ///< kForces: the force that held the speed band [N]
 };
 
 /// A flock attached to a caller's world.
 ///
-/// Contract with Bullet's substep (notes/bullet-notes.md 1.2, 1.4):
+/// Contract with Bullet's substep (docs/design.md, "Bullet rules" and "Measured facts about
+/// Bullet 3.24"):
 /// - When: once per substep, in the world's internal *pre-tick* callback, i.e. at the start of
 ///   btDiscreteDynamicsWorld::internalSingleStepSimulation, before motion prediction, collision
 ///   detection and the constraint solver. Forces applied there act in the same substep.
@@ -92,9 +95,9 @@ struct BirdTelemetry {
 ///   the broadphase (read-only aabbTest queries, see BroadphaseNeighbourSearch).
 /// - Writes: each bird's accumulated force and torque (clearForces(), applyCentralForce(),
 ///   applyTorque()). It never sets an orientation, and a velocity only in the named comparison
-///   mode Steering::kKinematic (DESIGN.md 4.4). The one position write is the
-///   periodic wrap: a bird outside a wrapped face is moved by exactly one box length (velocity
-///   and orientation kept) and its broadphase AABB updated (updateSingleAabb), before any query.
+///   mode Steering::kKinematic. The one position write is the periodic wrap: a bird outside a
+///   wrapped face is moved by exactly one box length (velocity and orientation kept) and its
+///   broadphase AABB updated (updateSingleAabb), before any query.
 ///   It never touches the caller's bodies or the world's gravity.
 /// - Gravity: birds carry BT_DISABLE_WORLD_GRAVITY and zero body gravity; their weight m g is
 ///   applied by the controller each substep, so any world gravity the caller uses for their own
@@ -111,7 +114,8 @@ class Flock {
  public:
   /// Attaches to `world` (which must outlive the flock) with one species' `params`. `wind` is
   /// the uniform air velocity [m/s]. Throws std::invalid_argument for impossible parameters.
-  Flock(btDiscreteDynamicsWorld& world, const FlightParams& params, const Vec3& wind = Vec3::Zero());
+  Flock(btDiscreteDynamicsWorld& world, const FlightParams& params,
+        const Vec3& wind = Vec3::Zero());
   /// Removes the birds from the world and detaches the pre-tick hook.
   ~Flock();
   Flock(const Flock&) = delete;

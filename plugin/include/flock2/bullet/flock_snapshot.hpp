@@ -9,7 +9,8 @@
 namespace flock2 {
 
 /// Structure of arrays of the bird states the flock read from Bullet at the start of the
-/// current substep (DESIGN.md 3, "gather"). Index i is bird i of the flock.
+/// current substep (the "gather" stage of docs/design.md, "One substep, as data"). Index i is
+/// bird i of the flock.
 struct FlockSnapshot {
   std::vector<Vec3> position;          ///< [m]
   std::vector<Vec3> velocity;          ///< [m/s]

@@ -8,10 +8,10 @@ namespace flock2 {
 /// Drop-in btDiscreteDynamicsWorld that runs the three per-body loops of a substep on up to
 /// `threads()` OpenMP threads: predictUnconstraintMotion (damping and the predicted
 /// transform), createPredictiveContacts and integrateTransforms. Debian's Bullet is built
-/// single-threaded (notes/bullet-notes.md 4); these loops touch one body per iteration, and
-/// Bullet's header marks createPredictiveContactsInternal and integrateTransformsInternal "can
-/// be called in parallel", so results are bit-identical to btDiscreteDynamicsWorld at any
-/// thread count (tested).
+/// single-threaded (docs/design.md, "Measured facts about Bullet 3.24"); these loops touch one
+/// body per iteration, and Bullet's header marks createPredictiveContactsInternal and
+/// integrateTransformsInternal "can be called in parallel", so results are bit-identical to
+/// btDiscreteDynamicsWorld at any thread count (tested).
 ///
 /// Contract: the parallel paths run only while no non-static body has continuous collision
 /// detection on (a non-zero CCD motion threshold) and speculative contact restitution is off;

@@ -52,8 +52,8 @@ class TurnDemandSource {
   }
 };
 
-/// Computes every bird's social force for one substep, for force-based models (the Reynolds
-/// baseline, DESIGN.md 4.5). Same contract as TurnDemandSource: called once per substep from
+/// Computes every bird's social force for one substep, for force-based models (docs/design.md,
+/// "The Reynolds baseline"). Same contract as TurnDemandSource: called once per substep from
 /// the pre-tick callback after gather and neighbours, writes forces[i] [N] for every bird from
 /// the view alone, never calls into Bullet.
 class SocialForceSource {

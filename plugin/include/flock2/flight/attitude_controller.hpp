@@ -1,6 +1,6 @@
 #pragma once
 // The attitude controller: from a turn demand to the torque that flies the bird there
-// (DESIGN.md 4.3). Pure functions of Eigen types; no Bullet.
+// (docs/design.md, "The torque-driven flight model"). Pure functions of Eigen types; no Bullet.
 
 #include "flock2/flight/body_state.hpp"
 #include "flock2/flight/flight_model.hpp"
@@ -30,11 +30,11 @@ struct AttitudeTarget {
   Vec3 deflected_heading = Vec3::Zero();  ///< F' of paper eq. 19 (body forward deflected)
   Vec3 path_rate = Vec3::Zero();   ///< demanded rotation rate of the flight path [rad/s], world
   Vec3 lift_accel = Vec3::Zero();  ///< lift per mass the controller asks for [m/s^2], world
-  Quat orientation = Quat::Identity();    ///< attitude that realises it
-  Vec3 angular_velocity = Vec3::Zero();   ///< rate of that attitude (the path's turn) [rad/s]
-  double angle_of_attack = 0.0;    ///< commanded alpha [rad]
-  double bank = 0.0;               ///< commanded bank angle [rad], right wing down positive
-  bool lift_limited = false;       ///< the turn asked for more than the usable lift
+  Quat orientation = Quat::Identity();   ///< attitude that realises it
+  Vec3 angular_velocity = Vec3::Zero();  ///< rate of that attitude (the path's turn) [rad/s]
+  double angle_of_attack = 0.0;          ///< commanded alpha [rad]
+  double bank = 0.0;                     ///< commanded bank angle [rad], right wing down positive
+  bool lift_limited = false;             ///< the turn asked for more than the usable lift
 };
 
 /// Forms F' and the attitude of a coordinated turn along the deflected path: the lift vector

@@ -9,7 +9,7 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 using Mat3 = Eigen::Matrix3d;
 
-/// World "up" (DESIGN.md 4.1: y up, gravity along -y).
+/// World "up" (y up, gravity along -y; docs/design.md, "Frames and units").
 inline const Vec3 kWorldUp{0.0, 1.0, 0.0};
 
 /// The kinematic state of one bird at the start of a substep, world frame, SI units.
@@ -26,7 +26,8 @@ struct BodyFrame {
   Vec3 up;
   Vec3 side;
 
-  /// The frame of an orientation quaternion (paper eq. 16: F = <1,0,0>Q, U = <0,1,0>Q, S = <0,0,1>Q).
+  /// The frame of an orientation quaternion (paper eq. 16: F = <1,0,0>Q, U = <0,1,0>Q, S =
+  /// <0,0,1>Q).
   static BodyFrame of(const Quat& q) {
     const Mat3 r = q.toRotationMatrix();
     return {r.col(0), r.col(1), r.col(2)};
@@ -37,7 +38,8 @@ struct BodyFrame {
 double wrapAngle(double radians);
 
 /// Heading of a direction in the horizontal plane [rad]: 0 along +x, positive toward +z (right
-/// turn when flying along +x), matching yaw = atan2(d_z, d_x) of notes/flock2-reference.md 1.4.
+/// turn when flying along +x), matching the author's yaw = atan2(d_z, d_x) (docs/design.md,
+/// "The author's program").
 double headingOf(const Vec3& direction);
 
 /// Flight-path angle of a direction [rad]: positive above the horizon.

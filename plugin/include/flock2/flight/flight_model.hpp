@@ -8,8 +8,8 @@
 
 namespace flock2 {
 
-/// Constants derived once from FlightParams (DESIGN.md 4.3). Immutable; shared by all birds of a
-/// species and read concurrently by the step.
+/// Constants derived once from FlightParams (docs/design.md, "The torque-driven flight model").
+/// Immutable; shared by all birds of a species and read concurrently by the step.
 class FlightModel {
  public:
   /// Validates `params` and derives the model. Throws std::invalid_argument naming the
@@ -62,7 +62,8 @@ double angleOfAttack(const BodyFrame& frame, const Vec3& airflow_direction);
 /// raised below, cut (never below 0) above.
 double speedBandFactor(const FlightParams& params, double airspeed);
 
-/// Lift, drag, thrust and gravity on a body in `wind` [m/s] (paper eqs. 20-24, DESIGN.md 4.3).
+/// Lift, drag, thrust and gravity on a body in `wind` [m/s] (paper eqs. 20-24; docs/design.md,
+/// "The torque-driven flight model").
 AeroForces aerodynamicForces(const FlightModel& model, const BodyState& state, const Vec3& wind);
 
 }  // namespace flock2

@@ -20,12 +20,12 @@ struct BodyInertia {
 /// Build a FlightModel from it once; the step reads only the FlightModel.
 struct FlightParams {
   // --- Body and air (paper Appendix A) ---
-  double mass = 0.08;           ///< m [kg], Appendix A
-  double wing_area = 0.0224;    ///< A [m^2], Appendix A
-  double wing_span = 0.38;      ///< b [m], starling span 0.37-0.42 m (ours: mid value); sets AR
-  double air_density = 1.225;   ///< rho [kg/m^3], Appendix A
-  double gravity = 9.8;         ///< g [m/s^2], Appendix A; acts along world -y
-  BodyInertia inertia{};        ///< [kg m^2], ours (see BodyInertia)
+  double mass = 0.08;          ///< m [kg], Appendix A
+  double wing_area = 0.0224;   ///< A [m^2], Appendix A
+  double wing_span = 0.38;     ///< b [m], starling span 0.37-0.42 m (ours: mid value); sets AR
+  double air_density = 1.225;  ///< rho [kg/m^3], Appendix A
+  double gravity = 9.8;        ///< g [m/s^2], Appendix A; acts along world -y
+  BodyInertia inertia{};       ///< [kg m^2], ours (see BodyInertia)
 
   // --- Wing profile (section 2.7 eqs. 20-22; calibration section 3.1) ---
   /// C_L at the trim angle of attack (alpha = 0: body forward along the airflow), Appendix A and
@@ -45,9 +45,9 @@ struct FlightParams {
   double usable_lift_fraction = 0.9;
 
   // --- Thrust and speed band (section 2.7 eq. 23, section 3.1 eq. 25) ---
-  double thrust = 0.2373;      ///< k_power [N], Appendix A; along the direction of motion
-  double min_speed = 5.0;      ///< v_min [m/s], Appendix A; thrust raised below it
-  double max_speed = 18.0;     ///< v_max [m/s], Appendix A; thrust cut above it
+  double thrust = 0.2373;   ///< k_power [N], Appendix A; along the direction of motion
+  double min_speed = 5.0;   ///< v_min [m/s], Appendix A; thrust raised below it
+  double max_speed = 18.0;  ///< v_max [m/s], Appendix A; thrust cut above it
   /// Thrust change per m/s outside [v_min, v_max] [1/(m/s)]: the thrust factor is
   /// 1 + gain*(v_min - v) below and max(0, 1 - gain*(v - v_max)) above. Ours.
   double speed_band_gain = 1.0;
@@ -64,7 +64,7 @@ struct FlightParams {
   double attitude_damping = 1.0;  ///< damping ratio zeta of the attitude servo (ours: critical)
   /// Gain of the path-levelling pitch demand, -level_gain * gamma added to the pitch demand
   /// (gamma = flight-path angle). Ours; it plays the role of the author's pitch_decay
-  /// (notes/flock2-reference.md 3.2): with no pitch demand a bird flies level.
+  /// (docs/design.md, "The author's program"): with no pitch demand a bird flies level.
   double level_gain = 1.0;
 };
 

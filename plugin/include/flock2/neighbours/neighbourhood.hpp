@@ -10,10 +10,10 @@
 
 namespace flock2 {
 
-/// What a bird can see (paper sections 2.4-2.5, DESIGN.md 4.2).
+/// What a bird can see (paper sections 2.4-2.5; docs/design.md, "Perception").
 struct NeighbourParams {
-  int neighbours = 7;      ///< N_topo, topological neighbours used by the social terms, Appendix A
-  double radius = 10.0;    ///< R [m], visual support radius, section 3
+  int neighbours = 7;    ///< N_topo, topological neighbours used by the social terms, Appendix A
+  double radius = 10.0;  ///< R [m], visual support radius, section 3
   double field_of_view = 290.0 * 3.14159265358979323846 / 180.0;  ///< fov [rad], full cone, App. A
   /// Count visible birds only up to this many (0 = count them all). The boundary term needs n_i
   /// only up to B, so Flock2 scenes set max(B, neighbours): a bird that sees that many inside a
@@ -31,7 +31,7 @@ inline constexpr int kMaxNeighbours = 16;
 struct Neighbourhood {
   /// Up to kMaxNeighbours nearest visible birds of bird i, nearest first (ties by index).
   std::vector<std::array<std::int32_t, kMaxNeighbours>> nearest;
-  std::vector<std::int8_t> count;     ///< how many entries of nearest[i] are valid
+  std::vector<std::int8_t> count;  ///< how many entries of nearest[i] are valid
   /// n_i: visible birds within R (all of them, not just k), or count_cap if that is smaller.
   std::vector<std::int32_t> visible;
   /// Mean displacement from bird i to the birds it sees within R [m] (zero if none, or when

@@ -28,8 +28,9 @@ struct RunOptions {
   std::function<void(const RunProgress&)> progress;
   /// Bullet's gDbvtMargin for the run [m] (a process-wide Bullet global, restored afterwards).
   /// 0.5 instead of Bullet's 0.05 stops birds moving 5 cm a step from leaving their fattened
-  /// broadphase leaves every other step (notes/bullet-notes.md 3.4); it changes no result, since
-  /// neighbour tests are exact, and cuts Bullet's step by 40 % at 5,000 birds.
+  /// broadphase leaves every other step (at 20,000 birds it cut updateAabbs from 14.1 to 3.6 ms;
+  /// docs/design.md, "Measured facts about Bullet 3.24"); it changes no result, since neighbour
+  /// tests are exact, and cuts Bullet's step by 40 % at 5,000 birds.
   double dbvt_margin = 0.5;
   /// Render one still of the end state as still.png ([render] settings), whatever
   /// output.render says.

@@ -26,9 +26,10 @@ struct SimulationSettings {
   double duration = 60.0;        ///< simulated time [s]
   double settle_time = 5.0;      ///< time before measurements count [s], Appendix A
   std::uint64_t seed = 1;        ///< random seed of the spawns
-  std::string model = "flock2";  ///< "flock2" or "reynolds" (the baseline, DESIGN.md 4.5)
+  std::string model = "flock2";  ///< "flock2" or "reynolds" (the baseline)
   /// Flock2 only: "torque" (this project's model, the default) or "kinematic" (the comparison
-  /// mode of DESIGN.md 4.4: the velocity is rotated directly, as in the author's program).
+  /// mode: the velocity is rotated directly, as in the author's program). See docs/design.md,
+  /// "The Reynolds baseline" and "Reading the paper's perception equations".
   std::string steering = "torque";
 };
 
@@ -129,7 +130,7 @@ struct OutputSettings {
 
 /// A whole scene. Angles in degrees, as in the file.
 struct Scene {
-  std::string source;  ///< the file it came from (for messages), or "" if built
+  std::string source;                  ///< the file it came from (for messages), or "" if built
   std::vector<std::string> overrides;  ///< the --set strings applied to it, in order
   /// What the loader accepted but doubts ("file:line:col: [table] key: ..."), for the caller
   /// to print: an angle that looks like radians, a settle time moved for a short --set run.
@@ -149,6 +150,9 @@ struct Scene {
   /// [social] boundary_centroid: "flock" (the paper's C) or "visible" (the centroid of the
   /// birds within R); converted by socialParams().
   std::string boundary_centroid = "flock";
+  /// [social] boundary_weight: "count" (the paper's n_i < B) or "centrality" (k_bound C^2);
+  /// converted by socialParams().
+  std::string boundary_weight = "count";
   double max_heading_error_deg = 90.0;  ///< [social] max_heading_error [deg] (integrating)
   double pitch_target_min_deg = -40.0;  ///< [social] pitch_target_min [deg] (integrating)
   double pitch_target_max_deg = 20.0;   ///< [social] pitch_target_max [deg] (integrating)

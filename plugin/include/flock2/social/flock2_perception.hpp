@@ -20,13 +20,15 @@ struct AltitudeLimits {
 /// Sums, per bird, avoidance (nearest visible bird), alignment and cohesion (its k nearest
 /// visible birds), the peripheral boundary term toward the flock centroid (or, with
 /// BoundaryCentroid::kVisible, toward the centroid of the birds the bird sees), and the ground
-/// and ceiling bands (DESIGN.md 4.2). Needs the flock's neighbour search. The flock centroid is the
-/// mean position of all birds, on wrapped axes the circular mean, recomputed every substep.
+/// and ceiling bands (docs/design.md, "Perception"). Needs the flock's neighbour search. The flock
+/// centroid is the mean position of all birds, on wrapped axes the circular mean, recomputed
+/// every substep.
 /// With SocialParams::targets = kIntegrating the sum is an increment of each bird's targets
 /// (integrateTargets), which this object keeps from substep to substep.
 class Flock2Perception final : public TurnDemandSource {
  public:
-  Flock2Perception(const SocialParams& params, const PeriodicBox& box, const AltitudeLimits& limits);
+  Flock2Perception(const SocialParams& params, const PeriodicBox& box,
+                   const AltitudeLimits& limits);
 
   void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
   /// The summed terms T of every bird (on the sphere: yaw wrapped, pitch held to +-90 degrees).

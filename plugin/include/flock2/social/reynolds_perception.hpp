@@ -1,5 +1,6 @@
 #pragma once
-// The Reynolds baseline (paper section 3, DESIGN.md 4.5): social terms as 3-D forces.
+// The Reynolds baseline (paper section 3; docs/design.md, "The Reynolds baseline"): social
+// terms as 3-D forces.
 
 #include <span>
 
@@ -25,8 +26,8 @@ struct ReynoldsParams {
 ///       + m a_alt (band terms),
 /// over the k nearest visible neighbours j (u_ij the unit vector from i to j, nearest periodic
 /// image), zero social part without neighbours. This is the author's GPU formulation that the
-/// paper's energy table compares against (notes/flock2-reference.md 5.2) with Appendix A
-/// strengths. No boundary term (the paper's Reynolds has none).
+/// paper's energy table compares against (docs/design.md, "The author's program") with
+/// Appendix A strengths. No boundary term (the paper's Reynolds has none).
 class ReynoldsPerception final : public SocialForceSource {
  public:
   ReynoldsPerception(const ReynoldsParams& params, double mass, const PeriodicBox& box,

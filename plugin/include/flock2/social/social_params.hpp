@@ -11,38 +11,56 @@ enum class BoundaryCentroid {
   kVisible,  ///< the centroid of the n_i birds it sees within R
 };
 
-/// The social orientation terms (paper sections 2.4-2.6, DESIGN.md 4.2). Each term is a turn
-/// [rad] = strength * angle to its target as seen in the bird's frame; `targets` says how their
-/// sum becomes the demand the bird turns at (demand / k_r). Strengths are dimensionless unless
-/// noted.
+/// How strongly a bird counts as peripheral (SocialParams::boundary_weight).
+enum class BoundaryWeight {
+  kCount,       ///< k_bound (B - n_i)/B while n_i < B (paper eq. 20)
+  kCentrality,  ///< k_bound C^2, C = |mean unit vector to its k nearest| (Hildenbrandt 2010)
+};
+
+/// The social orientation terms (paper sections 2.4-2.6; docs/design.md, "Perception"). Each
+/// term is a turn [rad] = strength * angle to its target as seen in the bird's frame; `targets`
+/// says how their sum becomes the demand the bird turns at (demand / k_r). Strengths are
+/// dimensionless unless noted.
 struct SocialParams {
-  double avoid = 0.02;      ///< k_avoid, Appendix A: away from the nearest visible bird, x 1/d
-  double align = 0.60;      ///< k_align, Appendix A: toward the neighbours' mean velocity
-  double cohesion = 0.004;  ///< k_cohes, Appendix A: toward the neighbours' centroid
-  double boundary = 0.10;   ///< k_bound, Appendix A: toward the flock centroid, x (B - n_i)/B
+  double avoid = 0.02;          ///< k_avoid, Appendix A: away from the nearest visible bird, x 1/d
+  double align = 0.60;          ///< k_align, Appendix A: toward the neighbours' mean velocity
+  double cohesion = 0.004;      ///< k_cohes, Appendix A: toward the neighbours' centroid
+  double boundary = 0.10;       ///< k_bound, Appendix A: toward the flock centroid, x (B - n_i)/B
   double boundary_size = 20.0;  ///< B [birds], Appendix A; 0 turns the boundary term off
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.
   double avoid_floor = 0.2;
   /// Avoidance acts only when the nearest visible bird is closer than this [m]; 0 = at any
   /// distance (paper eqs. 8-9 as written). The author's program: safe_radius 2 m
-  /// (notes/flock2-reference.md 3.1).
+  /// (docs/design.md, "The author's program").
   double avoid_radius = 0.0;
   /// Where the peripheral boundary term (paper eqs. 20-22) steers: the flock centroid C
   /// (the paper, the default) or the centroid of the birds this bird sees within R (ours, after
   /// Hildenbrandt 2010's local centrality; over three seeds it gathered fewer birds than C,
   /// docs/murmuration/readings.md).
   BoundaryCentroid boundary_centroid = BoundaryCentroid::kFlock;
+  /// Which birds the boundary term acts on, and how hard: the paper's count of visible birds
+  /// (n_i < B; at a field density of r1 ~ 1 m no bird inside a flock sees fewer than B = 20
+  /// within R = 10 m, so the term acts only on stragglers), or, ours after StarDisplay's
+  /// centrality-weighted cohesion, k_bound C^2 with C the length of the mean of the unit vectors
+  /// to its k nearest visible birds (0 inside a uniform flock, 1 with every neighbour on one
+  /// side; 1 for a bird that sees none), which finds the edge at any density.
+  BoundaryWeight boundary_weight = BoundaryWeight::kCount;
+  /// Under the centrality weight: the centrality below which a bird is not peripheral; the
+  /// weight is k_bound ((C - floor) / (1 - floor))^2 above it. 0 = k_bound C^2 (Hildenbrandt
+  /// 2010's weighting); their border threshold is C >= 0.35. Random neighbours give C about
+  /// 1/sqrt(k) (0.38 for k = 7) inside a flock, so with 0 every bird is pulled a little.
+  double centrality_floor = 0.0;
   /// Height above the ground under which a bird pitches up [m]. Ours, as the author's
-  /// bound_soften (20 m, notes/flock2-reference.md 3.5).
+  /// bound_soften (20 m; docs/design.md, "The author's program").
   double ground_band = 20.0;
   /// Pitch-up demand at the ground, falling linearly to 0 at the top of the band [rad]. Ours.
   double ground_strength = 0.5;
   double ceiling_band = 20.0;     ///< depth under the ceiling where a bird pitches down [m]; ours
   double ceiling_strength = 0.5;  ///< pitch-down demand at the ceiling [rad]; ours
-  /// How the summed terms become the demand (DESIGN.md 4.4): the author's integrating targets
-  /// (the default: the murmuration evidence, docs/murmuration/readings.md) or the literal
-  /// reading of eqs. 17-19.
+  /// How the summed terms become the demand (docs/design.md, "Reading the paper's perception
+  /// equations"): the author's integrating targets (the default: the murmuration evidence,
+  /// docs/murmuration/readings.md) or the literal reading of eqs. 17-19.
   TargetReading targets = TargetReading::kIntegrating;
   TargetIntegratorParams integrator;  ///< used by TargetReading::kIntegrating
 };

@@ -28,6 +28,18 @@ TurnDemand cohesionTerm(const Quat& q, const Vec3& to_centroid, double k_cohesio
 /// 0 for n_i >= B; full k_bound with no visible bird; 0 when B = 0 (term off).
 double boundaryWeight(int visible, double boundary_size, double k_bound);
 
+/// Centrality of a bird (Hildenbrandt et al. 2010): the length of the mean of the unit vectors
+/// to its `count` nearest neighbours, from their sum `unit_sum`: about 0 inside a uniform flock,
+/// 1 with every neighbour on one side, and 1 for a bird that sees none.
+double centrality(const Vec3& unit_sum, int count);
+
+/// Strength of the boundary term under the centrality reading: k_bound ((C - floor)/(1 - floor))^2
+/// for C > floor, else 0 (floor in [0, 1); 0 gives k_bound C^2).
+double centralityBoundaryWeight(double centrality, double k_bound, double floor = 0.0);
+
+/// The boundary turn toward `to_centre` (from the bird) at strength `weight`.
+TurnDemand boundaryTermAt(const Quat& q, const Vec3& to_centre, double weight);
+
 /// Peripheral boundary term: toward the flock centroid, `to_flock_centroid` from the bird.
 TurnDemand boundaryTerm(const Quat& q, const Vec3& to_flock_centroid, int visible,
                         double boundary_size, double k_bound);
@@ -36,9 +48,8 @@ TurnDemand boundaryTerm(const Quat& q, const Vec3& to_flock_centroid, int visibl
 /// or down whatever the bank) of ground_strength (1 - h/band) within `ground_band` above the
 /// ground and -ceiling_strength (1 - h/band) within `ceiling_band` under the ceiling.
 TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion_direction,
-                        double height_above_ground, double depth_below_ceiling,
-                        double ground_band, double ground_strength, double ceiling_band,
-                        double ceiling_strength);
+                        double height_above_ground, double depth_below_ceiling, double ground_band,
+                        double ground_strength, double ceiling_band, double ceiling_strength);
 
 /// The summed terms on the sphere (eq. 15): the yaw sum wraps into (-pi, pi], the pitch sum is
 /// held to [-pi/2, pi/2].

@@ -14,9 +14,9 @@ namespace flock2 {
 enum class TargetReading {
   /// Paper eqs. 17-19 read literally: T is the demand, the path turns at T / k_r.
   kLiteral,
-  /// The author's program (reference notes 3.1-3.3): every substep T is added to an absolute
-  /// heading target and a leaky pitch target; the demand is the target's offset from the
-  /// bird's heading, so a constant T keeps turning the target until T itself is zero.
+  /// The author's program (docs/design.md, "The author's program"): every substep T is added to
+  /// an absolute heading target and a leaky pitch target; the demand is the target's offset from
+  /// the bird's heading, so a constant T keeps turning the target until T itself is zero.
   kIntegrating,
 };
 

@@ -49,8 +49,9 @@ struct ObstacleHit {
 ///
 /// Threads: castRay() and surfaceDistance() only read the obstacles' shapes and transforms
 /// (Bullet's static btCollisionWorld::rayTestSingle per obstacle, never the world's shared
-/// rayTest stack, notes/bullet-notes.md 3.1), so they may run on many threads at once, while
-/// the world is not stepping or from inside its pre-tick callback. add*() is set-up only.
+/// rayTest stack; docs/design.md, "Measured facts about Bullet 3.24"), so they may run on many
+/// threads at once, while the world is not stepping or from inside its pre-tick callback. add*()
+/// is set-up only.
 class ObstacleField {
  public:
   /// Obstacles go into `world`, which must outlive the field.

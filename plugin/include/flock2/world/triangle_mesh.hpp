@@ -36,7 +36,7 @@ struct TriangleMesh {
 };
 
 /// Most triangles one mesh may have: Bullet's quantized BVH packs triangle ids into 21 bits
-/// (notes/bullet-notes.md 6).
+/// (docs/design.md, "Measured facts about Bullet 3.24").
 inline constexpr std::size_t kMaxMeshTriangles = std::size_t(1) << 21;
 
 /// Reads `path` (OBJ, glTF/GLB, STL, PLY or FBX) with assimp. Throws MeshError naming the file
