@@ -146,6 +146,19 @@ TEST(SceneLoader, PerceptionReadings) {
   EXPECT_EQ(d.targets, TargetReading::kIntegrating);
   EXPECT_EQ(d.boundary_centroid, BoundaryCentroid::kFlock);
   EXPECT_EQ(d.avoid_radius, 0.0);
+  EXPECT_EQ(d.boundary_weight, BoundaryWeight::kCount);
+  EXPECT_EQ(d.centrality_floor, 0.0);
+  const SocialParams c = parseScene(kMinimal, "t.toml",
+                                    std::vector<std::string>{"social.boundary_weight=centrality",
+                                                             "social.centrality_floor=0.35",
+                                                             "social.boundary_centroid=neighbours"})
+                             .socialParams();
+  EXPECT_EQ(c.boundary_weight, BoundaryWeight::kCentrality);
+  EXPECT_EQ(c.centrality_floor, 0.35);
+  EXPECT_EQ(c.boundary_centroid, BoundaryCentroid::kNeighbours);
+  EXPECT_NE(
+      failure(kMinimal, {"social.centrality_floor=1"}).find("expected a number in [0.0, 1.0)"),
+      std::string::npos);
   const SocialParams v =
       parseScene(kMinimal, "t.toml",
                  std::vector<std::string>{"social.targets=literal", "social.avoid_radius=2",
@@ -156,7 +169,7 @@ TEST(SceneLoader, PerceptionReadings) {
   EXPECT_EQ(v.avoid_radius, 2.0);
   EXPECT_EQ(failure(kMinimal, {"social.boundary_centroid=local"}),
             "--set social.boundary_centroid: [social] boundary_centroid: expected one of "
-            "\"flock\", \"visible\", got \"local\"");
+            "\"flock\", \"visible\", \"neighbours\", got \"local\"");
   EXPECT_NE(failure(kMinimal, {"social.avoid_radius=-1"}).find("avoid_radius"), std::string::npos);
 }
 

@@ -104,6 +104,10 @@ TEST(Flock2Perception, UnderTheCentralityWeightAnEdgeBirdIsPulledAndAnInteriorOn
   f.params.centrality_floor = c_edge;  // at the floor itself: no pull
   EXPECT_EQ(f.demandOfBird0().yaw, 0.0);
   f.params.centrality_floor = 0.0;
+  // Toward the centroid of its k nearest instead of the flock's: (5, 0, 5), 45 deg right.
+  f.params.boundary_centroid = BoundaryCentroid::kNeighbours;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.1 * c_edge * c_edge * std::atan2(5.0, 5.0), 1e-12);
+  f.params.boundary_centroid = BoundaryCentroid::kFlock;
   // Neighbours on opposite sides: C = 0, no pull.
   f.neighbours.nearest[0][0] = 3;
   f.neighbours.nearest[0][1] = 4;

@@ -30,8 +30,9 @@ NeighbourParams Scene::neighbourParams() const {
 SocialParams Scene::socialParams() const {
   SocialParams p = social;
   p.targets = targets == "integrating" ? TargetReading::kIntegrating : TargetReading::kLiteral;
-  p.boundary_centroid =
-      boundary_centroid == "visible" ? BoundaryCentroid::kVisible : BoundaryCentroid::kFlock;
+  p.boundary_centroid = boundary_centroid == "visible"      ? BoundaryCentroid::kVisible
+                        : boundary_centroid == "neighbours" ? BoundaryCentroid::kNeighbours
+                                                            : BoundaryCentroid::kFlock;
   p.boundary_weight =
       boundary_weight == "centrality" ? BoundaryWeight::kCentrality : BoundaryWeight::kCount;
   p.integrator.max_heading_error = max_heading_error_deg * kRadPerDeg;

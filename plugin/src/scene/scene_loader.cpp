@@ -388,7 +388,7 @@ void readSocial(TableReader& r, Scene& s) {
   r.number("radius", s.radius, above(0), " m");
   r.number("avoid_floor", p.avoid_floor, above(0), " m");
   r.number("avoid_radius", p.avoid_radius, atLeast(0), " m");
-  r.choice("boundary_centroid", s.boundary_centroid, {"flock", "visible"});
+  r.choice("boundary_centroid", s.boundary_centroid, {"flock", "visible", "neighbours"});
   r.choice("boundary_weight", s.boundary_weight, {"count", "centrality"});
   r.number("centrality_floor", p.centrality_floor, {0, 1, false, true}, "");
   r.number("ground_band", p.ground_band, atLeast(0), " m");

@@ -81,7 +81,8 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       sum.pitch += t.pitch;
     };
     const int k = nb.count[i];
-    Vec3 unit_sum = Vec3::Zero();  // of the unit vectors to the k nearest (centrality)
+    Vec3 unit_sum = Vec3::Zero();       // of the unit vectors to the k nearest (centrality)
+    Vec3 to_neighbours = Vec3::Zero();  // mean offset to the k nearest
     if (k > 0) {
       const auto& list = nb.nearest[i];
       const Vec3 to_nearest = box_.displacement(pos, s.position[list[0]]);
@@ -97,11 +98,13 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
         if (d > 0) unit_sum += offset / d;
       }
       add(alignmentTerm(q, mean_velocity / k, p.align));
-      add(cohesionTerm(q, mean_offset / k, p.cohesion));
+      to_neighbours = mean_offset / k;
+      add(cohesionTerm(q, to_neighbours, p.cohesion));
     }
     const int visible = nb.visible[i];
-    const Vec3 to_centre = p.boundary_centroid == BoundaryCentroid::kVisible
-                               ? nb.visible_offset[i]
+    const Vec3 to_centre = p.boundary_centroid == BoundaryCentroid::kVisible ? nb.visible_offset[i]
+                           : p.boundary_centroid == BoundaryCentroid::kNeighbours
+                               ? to_neighbours
                                : box_.displacement(pos, centroid_);
     double weight = 0.0;
     if (p.boundary_weight == BoundaryWeight::kCentrality) {

@@ -40,7 +40,8 @@ void ReynoldsPerception::computeForces(const SubstepView& view, std::span<Vec3> 
     const double h = s.position[i].y() - limits_.ground;
     const double depth = limits_.ceiling - s.position[i].y();
     double a = 0.0;
-    if (ground_band_ > 0 && h < ground_band_) a += r.altitude_accel * (1 - std::max(h, 0.0) / ground_band_);
+    if (ground_band_ > 0 && h < ground_band_)
+      a += r.altitude_accel * (1 - std::max(h, 0.0) / ground_band_);
     if (ceiling_band_ > 0 && depth < ceiling_band_) {
       a -= r.altitude_accel * (1 - std::max(depth, 0.0) / ceiling_band_);
     }

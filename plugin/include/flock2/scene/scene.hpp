@@ -147,8 +147,8 @@ struct Scene {
   /// [social] targets: "integrating" (the author's program, the default) or "literal" (paper
   /// eqs. 17-19 as written); converted by socialParams().
   std::string targets = "integrating";
-  /// [social] boundary_centroid: "flock" (the paper's C) or "visible" (the centroid of the
-  /// birds within R); converted by socialParams().
+  /// [social] boundary_centroid: "flock" (the paper's C), "neighbours" (the centroid of the k
+  /// nearest) or "visible" (of the birds within R); converted by socialParams().
   std::string boundary_centroid = "flock";
   /// [social] boundary_weight: "count" (the paper's n_i < B) or "centrality" (k_bound C^2);
   /// converted by socialParams().

@@ -7,8 +7,9 @@ namespace flock2 {
 
 /// The point a peripheral bird turns toward (SocialParams::boundary_centroid).
 enum class BoundaryCentroid {
-  kFlock,    ///< the centroid of all birds of the flock (paper section 2.6)
-  kVisible,  ///< the centroid of the n_i birds it sees within R
+  kFlock,       ///< the centroid of all birds of the flock (paper section 2.6)
+  kVisible,     ///< the centroid of the n_i birds it sees within R
+  kNeighbours,  ///< the centroid of its k nearest visible birds (the cohesion term's target)
 };
 
 /// How strongly a bird counts as peripheral (SocialParams::boundary_weight).
