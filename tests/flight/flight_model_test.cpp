@@ -25,11 +25,11 @@ TEST(FlightModel, LevelFlightAtTrimBalancesWeightAndNearlyDrag) {
   const FlightModel model{FlightParams{}};
   const AeroForces f = aerodynamicForces(model, levelAt(10.0), Vec3::Zero());
   EXPECT_NEAR(f.angle_of_attack, 0.0, 1e-12);
-  EXPECT_NEAR(f.lift.y(), 0.08 * 9.8, 1e-4);            // 0.784 N carries the weight
-  EXPECT_NEAR(f.lift.x(), 0.0, 1e-12);                  // perpendicular to the flow at trim
+  EXPECT_NEAR(f.lift.y(), 0.08 * 9.8, 1e-4);  // 0.784 N carries the weight
+  EXPECT_NEAR(f.lift.x(), 0.0, 1e-12);        // perpendicular to the flow at trim
   EXPECT_NEAR(-f.drag.x(), 0.5 * 1.225 * 100 * 0.0224 * 0.1731, 1e-9);  // 0.23750 N
-  EXPECT_NEAR(f.thrust.x(), 0.2373, 1e-12);             // k_power along the motion
-  EXPECT_NEAR(f.total().norm(), 0.0, 5e-4);             // net 0.0002 N: thrust 0.2373 vs drag
+  EXPECT_NEAR(f.thrust.x(), 0.2373, 1e-12);                             // k_power along the motion
+  EXPECT_NEAR(f.total().norm(), 0.0, 5e-4);  // net 0.0002 N: thrust 0.2373 vs drag
   // Powers of paper section 3.1: P_lift = |L| v = 7.84 W, P_drag = |D| v = 2.375 W.
   EXPECT_NEAR(f.lift.norm() * f.airspeed, 7.84, 0.01);
   EXPECT_NEAR(f.drag.norm() * f.airspeed, 2.375, 0.001);
@@ -44,12 +44,18 @@ TEST(FlightModel, WindIsAirflow) {
 }
 
 TEST(FlightModel, ThrustIsRaisedBelowAndCutAboveTheSpeedBand) {
-  const FlightParams p;
+  FlightParams p;
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 10.0), 1.0);
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 5.0), 1.0);
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 4.0), 2.0);
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 18.5), 0.5);
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 30.0), 0.0);
+  // The speed hold (off by default): + m (v_cruise - v) / (tau k_power), floored at 0.
+  p.cruise_hold_time = 1.0;
+  EXPECT_DOUBLE_EQ(speedBandFactor(p, 10.0), 1.0);
+  EXPECT_NEAR(speedBandFactor(p, 9.0), 1.0 + p.mass / p.thrust, 1e-12);
+  EXPECT_NEAR(speedBandFactor(p, 11.0), 1.0 - p.mass / p.thrust, 1e-12);
+  EXPECT_EQ(speedBandFactor(p, 17.9), 0.0);
 }
 
 TEST(FlightModel, LiftIsAlongTheBodyUpAxis) {

@@ -148,6 +148,13 @@ TEST(SceneLoader, PerceptionReadings) {
   EXPECT_EQ(d.avoid_radius, 0.0);
   EXPECT_EQ(d.boundary_weight, BoundaryWeight::kCount);
   EXPECT_EQ(d.centrality_floor, 0.0);
+  EXPECT_EQ(d.bearing_frame, BearingFrame::kBody);
+  const Scene m = parseScene(
+      kMinimal, "t.toml",
+      std::vector<std::string>{"social.bearing_frame=motion", "flight.cruise_hold_time=1"});
+  EXPECT_EQ(m.socialParams().bearing_frame, BearingFrame::kMotion);
+  EXPECT_EQ(m.flightParams().cruise_hold_time, 1.0);
+  EXPECT_EQ(parseScene(resolvedSceneToml(m), "r.toml").flightParams().cruise_hold_time, 1.0);
   const SocialParams c = parseScene(kMinimal, "t.toml",
                                     std::vector<std::string>{"social.boundary_weight=centrality",
                                                              "social.centrality_floor=0.35",

@@ -121,6 +121,23 @@ TEST(Flock2Perception, UnderTheCentralityWeightAnEdgeBirdIsPulledAndAnInteriorOn
   EXPECT_NEAR(f.demandOfBird0().yaw, 0.1 * to_flock, 1e-12);
 }
 
+TEST(Flock2Perception, InTheMotionFrameTheAngleOfAttackIsNotABearing) {
+  // Bird 0 flies along +x with its body 0.05 rad nose-up (its angle of attack); its neighbour
+  // flies parallel, 3 m to the side.
+  Fixture f({Vec3(0, 50, 0), Vec3(0, 50, 3)});
+  const double alpha = 0.05;
+  f.snapshot.orientation[0] = Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ()));
+  f.neighbours.count[0] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  f.params.align = 0.6;
+  // From the body, the parallel neighbour's velocity is alpha below the nose: a pitch-down
+  // demand that the integrating targets would add up.
+  EXPECT_NEAR(f.demandOfBird0().pitch, -0.6 * alpha, 1e-12);
+  f.params.bearing_frame = BearingFrame::kMotion;
+  EXPECT_NEAR(f.demandOfBird0().pitch, 0.0, 1e-12);
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
+}
+
 // A chain term that asks every bird for a constant right turn [rad].
 class ConstantTurn final : public TurnDemandTerm {
  public:

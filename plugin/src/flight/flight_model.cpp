@@ -22,6 +22,8 @@ const FlightParams& validated(const FlightParams& p) {
   require(p.min_speed >= 0 && p.min_speed < p.max_speed,
           "speeds need 0 <= min_speed < max_speed (m/s)");
   require(p.speed_band_gain >= 0, "speed_band_gain must be >= 0 per m/s");
+  require(p.cruise_hold_time >= 0, "cruise_hold_time must be >= 0 s");
+  require(p.cruise_speed > 0, "cruise_speed must be > 0 m/s");
   require(p.reaction_time > 0, "reaction_time must be > 0 s");
   require(p.dynamic_stability >= 0, "dynamic_stability must be >= 0");
   require(p.attitude_bandwidth > 0, "attitude_bandwidth must be > 0");
@@ -56,9 +58,13 @@ double angleOfAttack(const BodyFrame& frame, const Vec3& airflow) {
 }
 
 double speedBandFactor(const FlightParams& p, double airspeed) {
-  if (airspeed < p.min_speed) return 1.0 + p.speed_band_gain * (p.min_speed - airspeed);
-  if (airspeed > p.max_speed) return std::max(0.0, 1.0 - p.speed_band_gain * (airspeed - p.max_speed));
-  return 1.0;
+  double f = 1.0;
+  if (airspeed < p.min_speed) f = 1.0 + p.speed_band_gain * (p.min_speed - airspeed);
+  if (airspeed > p.max_speed) f = std::max(0.0, 1.0 - p.speed_band_gain * (airspeed - p.max_speed));
+  if (p.cruise_hold_time > 0 && p.thrust > 0) {  // the speed hold, as a share of k_power
+    f = std::max(0.0, f + p.mass * (p.cruise_speed - airspeed) / (p.cruise_hold_time * p.thrust));
+  }
+  return f;
 }
 
 AeroForces aerodynamicForces(const FlightModel& model, const BodyState& state, const Vec3& wind) {

@@ -33,6 +33,7 @@ SocialParams Scene::socialParams() const {
   p.boundary_centroid = boundary_centroid == "visible"      ? BoundaryCentroid::kVisible
                         : boundary_centroid == "neighbours" ? BoundaryCentroid::kNeighbours
                                                             : BoundaryCentroid::kFlock;
+  p.bearing_frame = bearing_frame == "motion" ? BearingFrame::kMotion : BearingFrame::kBody;
   p.boundary_weight =
       boundary_weight == "centrality" ? BoundaryWeight::kCentrality : BoundaryWeight::kCount;
   p.integrator.max_heading_error = max_heading_error_deg * kRadPerDeg;

@@ -369,6 +369,8 @@ void readFlight(TableReader& r, FlightParams& f, double& stall_angle_deg) {
   r.number("min_speed", f.min_speed, atLeast(0), " m/s");
   r.number("max_speed", f.max_speed, above(0), " m/s");
   r.number("speed_band_gain", f.speed_band_gain, atLeast(0), " per m/s");
+  r.number("cruise_hold_time", f.cruise_hold_time, atLeast(0), " s");
+  r.number("cruise_speed", f.cruise_speed, above(0), " m/s");
   r.number("reaction_time", f.reaction_time, above(0), " s");
   r.number("dynamic_stability", f.dynamic_stability, atLeast(0), "");
   r.number("attitude_bandwidth", f.attitude_bandwidth, above(0), "");
@@ -390,6 +392,7 @@ void readSocial(TableReader& r, Scene& s) {
   r.number("avoid_radius", p.avoid_radius, atLeast(0), " m");
   r.choice("boundary_centroid", s.boundary_centroid, {"flock", "visible", "neighbours"});
   r.choice("boundary_weight", s.boundary_weight, {"count", "centrality"});
+  r.choice("bearing_frame", s.bearing_frame, {"body", "motion"});
   r.number("centrality_floor", p.centrality_floor, {0, 1, false, true}, "");
   r.number("ground_band", p.ground_band, atLeast(0), " m");
   r.number("ground_strength", p.ground_strength, atLeast(0), " rad");
@@ -884,6 +887,8 @@ void writeFlight(std::ostringstream& o, const FlightParams& f, double stall_deg,
   num("min_speed", f.min_speed);
   num("max_speed", f.max_speed);
   num("speed_band_gain", f.speed_band_gain);
+  num("cruise_hold_time", f.cruise_hold_time);
+  num("cruise_speed", f.cruise_speed);
   num("reaction_time", f.reaction_time);
   num("dynamic_stability", f.dynamic_stability);
   num("attitude_bandwidth", f.attitude_bandwidth);
@@ -958,6 +963,7 @@ std::string resolvedSceneToml(const Scene& s) {
   num("avoid_radius", p.avoid_radius);
   text("boundary_centroid", s.boundary_centroid);
   text("boundary_weight", s.boundary_weight);
+  text("bearing_frame", s.bearing_frame);
   num("centrality_floor", s.social.centrality_floor);
   num("ground_band", p.ground_band);
   num("ground_strength", p.ground_strength);

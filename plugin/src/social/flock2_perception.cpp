@@ -70,11 +70,14 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    const Quat& q = s.orientation[i];
     const Vec3& pos = s.position[i];
-    const BodyFrame frame = BodyFrame::of(q);
+    const BodyFrame frame = BodyFrame::of(s.orientation[i]);
     const double speed = s.velocity[i].norm();
     const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    // The frame the bearings are measured in (SocialParams::bearing_frame).
+    const Quat q = p.bearing_frame == BearingFrame::kMotion
+                       ? levelOrientationOr(motion, s.orientation[i])
+                       : s.orientation[i];
     TurnDemand sum;
     auto add = [&sum](const TurnDemand& t) {
       sum.yaw += t.yaw;

@@ -51,6 +51,13 @@ struct FlightParams {
   /// Thrust change per m/s outside [v_min, v_max] [1/(m/s)]: the thrust factor is
   /// 1 + gain*(v_min - v) below and max(0, 1 - gain*(v - v_max)) above. Ours.
   double speed_band_gain = 1.0;
+  /// Speed hold toward cruise_speed with this time constant [s]; 0 = off (the paper's thrust law:
+  /// k_power inside the band). When on, the thrust gains m (v_cruise - v) / cruise_hold_time on
+  /// top of the band's (floored at 0 in all), the speed control of Hildenbrandt et al. 2010
+  /// (tau about 1 s). Ours, a named option: a bird that keeps turning loses kinetic energy the
+  /// band's constant thrust does not give back.
+  double cruise_hold_time = 0.0;
+  double cruise_speed = 10.0;  ///< v_cruise [m/s]: the paper's v_init and trim speed (section 3.1)
 
   // --- Attitude control (section 2.7 eqs. 17-19, Appendix A) ---
   double reaction_time = 0.25;  ///< k_r [s], Appendix A: 250 ms to achieve a demanded turn

@@ -153,6 +153,8 @@ struct Scene {
   /// [social] boundary_weight: "count" (the paper's n_i < B) or "centrality" (k_bound C^2);
   /// converted by socialParams().
   std::string boundary_weight = "count";
+  /// [social] bearing_frame: "body" or "motion"; converted by socialParams().
+  std::string bearing_frame = "body";
   double max_heading_error_deg = 90.0;  ///< [social] max_heading_error [deg] (integrating)
   double pitch_target_min_deg = -40.0;  ///< [social] pitch_target_min [deg] (integrating)
   double pitch_target_max_deg = 20.0;   ///< [social] pitch_target_max [deg] (integrating)

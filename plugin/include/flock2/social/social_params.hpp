@@ -12,6 +12,12 @@ enum class BoundaryCentroid {
   kNeighbours,  ///< the centroid of its k nearest visible birds (the cohesion term's target)
 };
 
+/// The frame a bird measures its neighbours' bearings in (SocialParams::bearing_frame).
+enum class BearingFrame {
+  kBody,    ///< its body axes (forward F, up U): pitch bearings include the angle of attack
+  kMotion,  ///< its direction of motion, wings level: yaw about the vertical, pitch from the path
+};
+
 /// How strongly a bird counts as peripheral (SocialParams::boundary_weight).
 enum class BoundaryWeight {
   kCount,       ///< k_bound (B - n_i)/B while n_i < B (paper eq. 20)
@@ -47,6 +53,14 @@ struct SocialParams {
   /// to its k nearest visible birds (0 inside a uniform flock, 1 with every neighbour on one
   /// side; 1 for a bird that sees none), which finds the edge at any density.
   BoundaryWeight boundary_weight = BoundaryWeight::kCount;
+  /// Where the terms' bearings are measured from. The author's program steers the velocity, so
+  /// body and motion coincide there; with torque-driven birds the body flies nose-up by the
+  /// angle of attack, a neighbour flying parallel appears that far below the body axis, and
+  /// under the integrating reading those pitch increments add up to a downward flight-path
+  /// target (docs/murmuration/readings.md: the default flock sinks 0.4 m/s). kMotion measures
+  /// from the direction of motion, wings level, which is what the integrating targets (a
+  /// heading about the vertical and a flight-path angle) are.
+  BearingFrame bearing_frame = BearingFrame::kBody;
   /// Under the centrality weight: the centrality below which a bird is not peripheral; the
   /// weight is k_bound ((C - floor) / (1 - floor))^2 above it. 0 = k_bound C^2 (Hildenbrandt
   /// 2010's weighting); their border threshold is C >= 0.35. Random neighbours give C about
