@@ -26,7 +26,7 @@ bool runGnuplot(const std::filesystem::path& script, const std::string& text) {
   return true;
 }
 
-DecibelRange sharedDecibelRange(const std::vector<std::filesystem::path>& run_dirs) {
+std::optional<DecibelRange> sharedDecibelRange(const std::vector<std::filesystem::path>& run_dirs) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const std::filesystem::path& dir : run_dirs) {
     CsvReader in(dir / "spectrogram.csv");
@@ -37,8 +37,8 @@ DecibelRange sharedDecibelRange(const std::vector<std::filesystem::path>& run_di
       lo = std::min(lo, db), hi = std::max(hi, db);
     }
   }
-  if (!(lo <= hi)) return {0, 1};
-  return {10 * std::floor(lo / 10), 10 * std::ceil(hi / 10)};
+  if (!(lo <= hi)) return std::nullopt;
+  return DecibelRange{10 * std::floor(lo / 10), 10 * std::ceil(hi / 10)};
 }
 
 bool plotSpectrum(const std::filesystem::path& dir, const std::string& title, double slope,

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,9 @@ bool plotSpectrum(const std::filesystem::path& run_dir, const std::string& title
                   const DecibelRange* colours = nullptr);
 
 /// The range of 10 log10(power) over the spectrogram.csv files of `run_dirs`, rounded out to
-/// 10 dB, for one colour bar over all of them. Throws std::runtime_error if a file is unreadable.
-DecibelRange sharedDecibelRange(const std::vector<std::filesystem::path>& run_dirs);
+/// 10 dB, for one colour bar over all of them; empty when they hold no frame (a run shorter than
+/// one window). Throws std::runtime_error if a file is unreadable.
+std::optional<DecibelRange> sharedDecibelRange(const std::vector<std::filesystem::path>& run_dirs);
 
 /// series.png: the run's series.csv over time in three panels (polarization and largest
 /// cluster; nearest-neighbour distance and extents; speed and height).

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "flock2/scene/scene_loader.hpp"
+#include "run_outputs.hpp"
 
 namespace flock2::cli {
 
@@ -39,6 +40,11 @@ std::optional<std::vector<RunResult>> runSet(const std::vector<Scene>& scenes,
         std::fprintf(stderr, "%s: t = %.1f / %.1f s, %.0f s elapsed\n", title.c_str(), p.time,
                      p.duration, p.wall_seconds);
       };
+    }
+    // Each member's folder holds that run only, as for flock2 run.
+    if (const int removed = clearEarlierRun(run.out_dir)) {
+      std::fprintf(stderr, "%s: removed %d file%s of an earlier run from %s\n", title.c_str(),
+                   removed, removed == 1 ? "" : "s", run.out_dir.string().c_str());
     }
     try {
       results.push_back(runScene(scenes[i], run));

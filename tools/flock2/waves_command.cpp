@@ -25,12 +25,12 @@ int runWaves(const WavesOptions& o) {
   // One colour range for both spectrograms, so that the pair compares by eye.
   std::vector<std::filesystem::path> dirs;
   for (const SetMember& m : members) dirs.push_back(out / m.stem);
-  const DecibelRange colours = sharedDecibelRange(dirs);
+  const std::optional<DecibelRange> colours = sharedDecibelRange(dirs);
   for (std::size_t i = 0; i < members.size(); ++i) {
     const Scene& s = (*scenes)[i];
     const RunResult& r = (*results)[i];
     plotSpectrum(out / members[i].stem, members[i].title, r.trend_slope, r.trend_intercept,
-                 &colours);
+                 colours ? &*colours : nullptr);
     const double share = r.analysis_seconds / r.wall_seconds;
     csv << members[i].stem << ',' << s.birdCount() << ',' << s.simulation.duration << ','
         << s.simulation.settle_time << ',' << s.output.event_threshold << ',' << r.spectral_events
@@ -51,8 +51,13 @@ int runWaves(const WavesOptions& o) {
   md.close();
   std::ifstream in(out / "summary.md");
   std::printf("%s", std::string(std::istreambuf_iterator<char>(in), {}).c_str());
-  std::printf("spectrograms: one colour range, %.0f to %.0f dB re 1 (rad/s^2)^2\n", colours.low,
-              colours.high);
+  if (colours) {
+    std::printf("spectrograms: one colour range, %.0f to %.0f dB re 1 (rad/s^2)^2\n", colours->low,
+                colours->high);
+  } else {
+    std::printf("spectrograms: no frame (each run is shorter than one window of %lld samples)\n",
+                static_cast<long long>((*scenes)[0].output.spectrum_window));
+  }
   std::printf("outputs: %s/{summary.csv, summary.md, waves-*/spectrogram.png, waves-*/se.png}\n",
               out.string().c_str());
   return 0;
