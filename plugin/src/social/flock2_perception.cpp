@@ -67,6 +67,9 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   if (boundary_active_.size() != s.size()) boundary_active_.assign(s.size(), 0);  // set-up
   centroid_ = flockCentroid(s.position, box_);
   const SocialParams& p = params_;
+  // The unit vectors to the neighbours cost a square root each; only the centrality weight uses
+  // them.
+  const bool centrality_used = p.boundary_weight == BoundaryWeight::kCentrality;
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -97,8 +100,10 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
         mean_velocity += s.velocity[list[m]];
         const Vec3 offset = box_.displacement(pos, s.position[list[m]]);
         mean_offset += offset;
-        const double d = offset.norm();
-        if (d > 0) unit_sum += offset / d;
+        if (centrality_used) {
+          const double d = offset.norm();
+          if (d > 0) unit_sum += offset / d;
+        }
       }
       add(alignmentTerm(q, mean_velocity / k, p.align));
       to_neighbours = mean_offset / k;
