@@ -67,6 +67,9 @@ target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::Open
   PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 assimp::assimp PkgConfig::OSMESA
   PkgConfig::LIBPNG)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
+# The public headers use C++20 (std::span, designated initialisers): a usage requirement, so a
+# consumer of the installed package gets it without setting a standard itself.
+target_compile_features(flock2 PUBLIC cxx_std_20)
 # The neighbour scan's comparisons vectorise only when the compiler may assume they do not
 # trap; nothing here enables floating-point traps, and the results are unchanged.
 set_source_files_properties(src/bullet/broadphase_neighbours.cpp PROPERTIES

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--sanitize" ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLOCK2_SANITIZE=ON >/dev/null
   cmake --build build-asan --parallel "$(nproc)"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1 \
     LSAN_OPTIONS=suppressions="$PWD/tools/lsan-suppressions.txt" \
     ctest --test-dir build-asan --output-on-failure --timeout 900 -j "$(nproc)"
   exit

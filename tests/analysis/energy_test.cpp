@@ -108,7 +108,7 @@ TEST(Energy, WorkOfTheForcesIsTheChangeOfKineticAndPotentialEnergy) {
       "[measured] 3 s with a 115 deg turn: work of thrust+drag+lift %.5f J, "
       "change of kinetic+potential energy %.5f J\n",
       work, de);
-  EXPECT_NEAR(work, de, 0.01 * std::abs(de) + 1e-3);
+  EXPECT_NEAR(work, de, 1e-4 * std::abs(de));  // 0.01 %, as the README says
 }
 
 TEST(Energy, ReynoldsSpeedFloorHolds) {
@@ -134,6 +134,38 @@ TEST(Energy, ReynoldsSpeedFloorHolds) {
   }
   EXPECT_GT(slowest, 10.0 - 1e-4);
   EXPECT_LT(slowest, 10.0 + 1e-3);  // the floor was reached, so it was tested
+}
+
+TEST(Energy, ReynoldsWorkIsSplitIntoTheSocialAndTheSpeedBandForce) {
+  testing::TestWorld w;
+  Flock flock(w.world, FlightParams{});
+  PeriodicBox box;
+  ReynoldsParams rp;
+  rp.align = 5.0;  // neighbours flying the other way brake each other: the speed band pushes back
+  ReynoldsPerception reynolds(rp, 0.08, box, {0, 150}, 20, 20);
+  flock.enableNeighbourSearch({});
+  flock.setSteering(Steering::kForces);
+  flock.setForceSource(&reynolds);
+  flock.setForceMinSpeed(10.0);
+  for (int i = 0; i < 6; ++i) {
+    flock.addBird({Vec3(0, 60, i * 1.0), Vec3(i % 2 ? 10.0 : -10.0, 0.0, 0.1)});
+  }
+  double social = 0, band = 0;
+  for (int s = 0; s < 40; ++s) {
+    step(w);
+    for (std::size_t i = 0; i < flock.size(); ++i) {
+      const BirdTelemetry& t = flock.telemetry(i);
+      const PowerTerms p = birdPowers(flock, i, t.velocity, kDt);
+      EXPECT_EQ(p.thrust_work, 0.0);  // no thrust in the baseline
+      EXPECT_NEAR(p.social_work, t.social_force.dot(t.velocity), 1e-12);
+      EXPECT_NEAR(p.speed_band_work, t.speed_force.dot(t.velocity), 1e-12);
+      // Together they are the work of the whole model force.
+      EXPECT_NEAR(p.social_work + p.speed_band_work, t.flight.force.dot(t.velocity), 1e-9);
+      social += p.social_work, band += p.speed_band_work;
+    }
+  }
+  EXPECT_LT(social, 0.0);  // alignment brakes
+  EXPECT_GT(band, 0.0);    // and the speed band holds the floor against it
 }
 
 TEST(Energy, KinematicModeTurnsWithoutASideForce) {

@@ -9,12 +9,14 @@ namespace {
 
 struct CallerState {
   int pre = 0, post = 0;
-  bool pre_saw_own_info = true, post_saw_own_info = true;
+  const Flock* flock = nullptr;  // when set, the pre-tick checks it runs before the flock
+  int pre_ran_before_flock = 0;  // pre-tick calls that found the flock one substep behind
 };
 
 void callerPreTick(btDynamicsWorld* world, btScalar) {
   auto* s = static_cast<CallerState*>(world->getWorldUserInfo());
   ++s->pre;
+  if (s->flock && s->flock->substeps() == s->pre - 1) ++s->pre_ran_before_flock;
 }
 void callerPostTick(btDynamicsWorld* world, btScalar) {
   auto* s = static_cast<CallerState*>(world->getWorldUserInfo());
@@ -29,11 +31,15 @@ TEST(TickHook, CallersCallbacksKeepRunningWithTheirOwnUserInfo) {
   {
     Flock flock(w.world, FlightParams{});
     flock.addBird({});
+    state.flock = &flock;
     EXPECT_EQ(w.world.getWorldUserInfo(), &state);
     for (int i = 0; i < 10; ++i) w.world.stepSimulation(0.005f, 1, 0.005f);
     EXPECT_EQ(state.pre, 10);
     EXPECT_EQ(state.post, 10);
     EXPECT_EQ(flock.substeps(), 10);
+    // The caller's callback runs first: every time, the flock had not yet taken that substep.
+    EXPECT_EQ(state.pre_ran_before_flock, 10);
+    state.flock = nullptr;
   }
   // Detaching restores the caller's own pre-tick callback.
   for (int i = 0; i < 5; ++i) w.world.stepSimulation(0.005f, 1, 0.005f);

@@ -111,5 +111,67 @@ TEST(ControlTorque, DrivesTheBodyTowardTheTarget) {
   EXPECT_NEAR(tau.z(), 0.0, 1e-12);
 }
 
+TEST(AttitudeTarget, TheTargetRateStaysBoundedAsTheAirspeedGoesToZero) {
+  // A stalled bird (or one on the ground) at 1 cm/s: the rate a_perp / V would be ~1,000 rad/s.
+  const FlightModel model{FlightParams{}};
+  for (const double speed : {0.01, 0.1, 0.5, 1.0}) {
+    BodyState s = levelAt(speed);
+    const AttitudeTarget t = attitudeTarget(model, s, {1.0, 0.5}, Vec3::Zero(), kDt);
+    // At most (usable lift + g) / 1 m/s, whatever the airspeed below kMinTurnAirspeed.
+    EXPECT_LT(t.angular_velocity.norm(), 2.0 * 9.8 / kMinTurnAirspeed) << speed << " m/s";
+    EXPECT_TRUE(t.orientation.coeffs().allFinite());
+  }
+  // Above it the rate is the path's own, a_perp / V, as before: 9.8 / V for a bird whose lift
+  // is too small to hold any weight at 2 m/s (about 0.04 of it).
+  const AttitudeTarget t2 = attitudeTarget(model, levelAt(2.0), {}, Vec3::Zero(), kDt);
+  EXPECT_GT(t2.angular_velocity.norm(), 0.9 * 9.8 / 2.0);
+}
+
+TEST(AttitudeTarget, AVerticalAirflowSeenBellyFirstStillGivesAnAttitude) {
+  // Falling flat at 3 m/s with the belly down: the airflow (from below) runs along the body's
+  // up axis, and so does world up. The lift asked for is tiny, so the lift direction comes from
+  // the fallback, which must not be parallel to the flow.
+  const FlightModel model{FlightParams{}};
+  BodyState s;
+  s.velocity = Vec3(0, -3, 0);
+  s.orientation = Quat::Identity();  // forward +x, up +y
+  const AttitudeTarget t = attitudeTarget(model, s, {}, Vec3::Zero(), kDt);
+  ASSERT_TRUE(t.orientation.coeffs().allFinite());
+  EXPECT_NEAR(t.orientation.norm(), 1.0, 1e-9);
+  const BodyFrame f = BodyFrame::of(t.orientation);
+  EXPECT_NEAR(f.forward.cross(f.up).dot(f.side), 1.0, 1e-9);  // a right-handed frame
+}
+
+// The damped oscillator x'' = -w^2 x - 2 zeta w x' stepped as Bullet steps a body
+// (semi-implicit Euler): |x| after n steps from x = 1, relative.
+double oscillatorAfter(double w, double zeta, double dt, int steps) {
+  double x = 1, v = 0;
+  for (int i = 0; i < steps; ++i) {
+    v += dt * (-w * w * x - 2 * zeta * w * v);
+    x += dt * v;
+  }
+  return std::abs(x) + std::abs(v) / w;
+}
+
+TEST(AttitudeStepCheck, TheLimitIsWhereTheSteppedServoStartsToGrow) {
+  FlightParams p;
+  const FlightModel model(p);
+  const AttitudeStepCheck c = attitudeStepCheck(model, kDt);
+  // Defaults: omega_n = 20 rad/s, and with the weathercock torque at 18 m/s (k_s 0.7, v_trim
+  // 10 m/s) the stiffest mode is 20 sqrt(1 + 0.7 * 1.8^2) = 36.2 rad/s.
+  EXPECT_NEAR(c.omega, 20 * std::sqrt(1 + 0.7 * std::pow(18.0 / model.trimSpeed(), 2)), 1e-9);
+  EXPECT_TRUE(c.stable());
+  EXPECT_NEAR(c.omega_dt, c.omega * kDt, 1e-12);
+  const double zeta = p.attitude_damping * 20 / c.omega;
+  // Just inside the limit the stepped mode decays; just outside it grows.
+  EXPECT_LT(oscillatorAfter(c.omega, zeta, 0.99 * c.max_dt, 4000), 1.0);
+  EXPECT_GT(oscillatorAfter(c.omega, zeta, 1.01 * c.max_dt, 4000), 1.0);
+  // max_bandwidth is the bandwidth whose mode sits on the limit at this dt.
+  p.attitude_bandwidth = 0.999 * c.max_bandwidth;
+  EXPECT_TRUE(attitudeStepCheck(FlightModel(p), kDt).stable());
+  p.attitude_bandwidth = 1.001 * c.max_bandwidth;
+  EXPECT_FALSE(attitudeStepCheck(FlightModel(p), kDt).stable());
+}
+
 }  // namespace
 }  // namespace flock2

@@ -43,6 +43,22 @@ TEST(WingProfile, LiftFallsAboveTheStallAngle) {
   }
 }
 
+TEST(WingProfile, ASharpStallStaysFiniteAtEveryAngle) {
+  // exp(k (alpha + alpha_s)) overflows above k ~ 200 at alpha = pi: the blend must not.
+  for (const double sharpness : {30.0, 250.0, 1000.0, 1e5}) {
+    FlightParams p;
+    p.stall_sharpness = sharpness;
+    const WingProfile wing(p);
+    for (double a = -std::numbers::pi; a <= std::numbers::pi; a += 0.01) {
+      ASSERT_TRUE(std::isfinite(wing.liftCoefficient(a))) << sharpness << " at " << a;
+      ASSERT_TRUE(std::isfinite(wing.dragCoefficient(a))) << sharpness << " at " << a;
+    }
+    // Far past the stall the flat plate takes over: C_L(60 deg) = 2 sin^2 cos.
+    const double a = 60 * kDeg;
+    EXPECT_NEAR(wing.liftCoefficient(a), 2 * std::sin(a) * std::sin(a) * std::cos(a), 1e-6);
+  }
+}
+
 TEST(WingProfile, AngleForLiftInvertsTheAttachedBranch) {
   const WingProfile wing{FlightParams{}};
   for (double cl : {-0.2, 0.0, 0.5714, 1.0, 1.3}) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -77,20 +78,46 @@ class SceneRunTest : public ::testing::Test {
   static void SetUpTestSuite() {
     const Scene scene = parseScene(kScene, "inline.toml");
     one_ = scratch("threads1");
-    two_ = scratch("threads2");
     runScene(scene, {one_, 1, {}});
-    runScene(scene, {two_, 2, {}});
+    for (const int threads : {2, 3, 7}) {  // 3 and 7 split 500 birds into uneven blocks
+      others_.push_back(scratch("threads" + std::to_string(threads)));
+      runScene(scene, {others_.back(), threads, {}});
+    }
+    two_ = others_[0];
   }
   static fs::path one_, two_;
+  static std::vector<fs::path> others_;  // the runs on 2, 3 and 7 threads
 };
 fs::path SceneRunTest::one_, SceneRunTest::two_;
+std::vector<fs::path> SceneRunTest::others_;
 
-TEST_F(SceneRunTest, SameSceneAndSeedGiveBitIdenticalOutputsOnOneAndTwoThreads) {
-  for (const char* file : {"series.csv", "final_state.csv", "trajectory.csv", "scene.toml"}) {
-    const std::string a = slurp(one_ / file), b = slurp(two_ / file);
-    EXPECT_FALSE(a.empty()) << file;
-    EXPECT_EQ(a, b) << file;
+TEST_F(SceneRunTest, SameSceneAndSeedGiveBitIdenticalOutputsOnOneTwoThreeAndSevenThreads) {
+  for (const fs::path& other : others_) {
+    for (const char* file : {"series.csv", "final_state.csv", "trajectory.csv", "scene.toml"}) {
+      const std::string a = slurp(one_ / file), b = slurp(other / file);
+      EXPECT_FALSE(a.empty()) << file;
+      EXPECT_EQ(a, b) << file << " of " << other;
+    }
   }
+}
+
+// FNV-1a, 64 bits, of a file's bytes: a fingerprint that is the same on every machine.
+std::uint64_t fingerprint(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// The golden fingerprint of this suite's 500-bird, 6 s run (final_state.csv). A change that
+// alters the model's results on purpose updates it here and says so in CHANGELOG.md; a change
+// that was meant to leave results alone must not.
+constexpr std::uint64_t kGoldenFinalState = 0x52cac93315641564ull;
+
+TEST_F(SceneRunTest, TheFinalStateMatchesTheGoldenFingerprint) {
+  const std::uint64_t got = fingerprint(slurp(one_ / "final_state.csv"));
+  EXPECT_EQ(got, kGoldenFinalState)
+      << "final_state.csv fingerprint 0x" << std::hex << got
+      << ": the results changed; if on purpose, set kGoldenFinalState and note it in CHANGELOG.md";
 }
 
 TEST_F(SceneRunTest, TheResolvedSceneReproducesTheRun) {

@@ -41,6 +41,70 @@ struct Fixture {
   }
 };
 
+TEST(Flock2Perception, TheDemandIsTheSumOfEveryTermOnTheSphere) {
+  // Bird 0 at 8 m above the ground band's top, with 3 neighbours around it and a flock centroid
+  // far behind: avoidance, alignment, cohesion, boundary and the ground band all act at once.
+  std::vector<Vec3> positions = {Vec3(0, 8, 0), Vec3(1.5, 8.5, 0.5), Vec3(3, 9, -2),
+                                 Vec3(2, 7, 3)};
+  for (int k = 0; k < 10; ++k) positions.push_back(Vec3(-50, 20, 10));
+  Fixture f(positions);
+  f.snapshot.velocity[1] = Vec3(8, 1, 4);
+  f.snapshot.velocity[2] = Vec3(9, -1, 3);
+  f.snapshot.velocity[3] = Vec3(10, 0, 5);
+  f.neighbours.count[0] = 3;
+  for (int m = 0; m < 3; ++m) f.neighbours.nearest[0][m] = std::uint32_t(m + 1);
+  f.neighbours.visible[0] = 3;
+  f.params.avoid = 0.02;
+  f.params.align = 0.5;
+  f.params.cohesion = 0.1;
+  f.params.boundary = 0.2;
+  f.params.boundary_size = 20;
+  f.params.ground_band = 10;
+  f.params.ground_strength = 0.3;
+  const Quat q = f.snapshot.orientation[0];
+  const Vec3 p0 = positions[0];
+  TurnDemand sum;
+  auto add = [&sum](const TurnDemand& t) { sum.yaw += t.yaw, sum.pitch += t.pitch; };
+  add(avoidanceTerm(q, positions[1] - p0, 0.02, f.params.avoid_floor));
+  add(alignmentTerm(q, (Vec3(8, 1, 4) + Vec3(9, -1, 3) + Vec3(10, 0, 5)) / 3, 0.5));
+  add(cohesionTerm(q, (positions[1] + positions[2] + positions[3]) / 3 - p0, 0.1));
+  const Vec3 c = flockCentroid(f.snapshot.position, f.box);
+  add(boundaryTermAt(q, c - p0, boundaryWeight(3, 20, 0.2)));
+  add(altitudeTerm(BodyFrame::of(q), Vec3(1, 0, 0), 8.0, 150.0 - 8.0, 10, 0.3,
+                   f.params.ceiling_band, f.params.ceiling_strength));
+  // Every term is non-zero here, so the test would see one that was dropped.
+  ASSERT_GT(std::abs(boundaryTermAt(q, c - p0, boundaryWeight(3, 20, 0.2)).yaw), 0.01);
+  const TurnDemand expected = onSphere(sum);
+  const TurnDemand got = f.demandOfBird0();
+  EXPECT_NEAR(got.yaw, expected.yaw, 1e-12);
+  EXPECT_NEAR(got.pitch, expected.pitch, 1e-12);
+  EXPECT_GT(std::abs(got.pitch), 0.01);
+}
+
+TEST(Flock2Perception, TheFlockCentroidIsTheCircularMeanAlongWrappedAxes) {
+  // Two birds either side of the wrapped x seam, at x = 95 and -95 of [-100, 100]: 10 m apart
+  // through the seam, so their centroid is on the seam, not at x = 0 where the plain mean is.
+  const std::vector<Vec3> birds = {Vec3(95, 40, 20), Vec3(-95, 60, 40)};
+  PeriodicBox box;
+  box.wrap_x = true;  // z is not wrapped: the plain mean there
+  const Vec3 c = flockCentroid(birds, box);
+  EXPECT_NEAR(std::abs(c.x()), 100.0, 1e-9);
+  EXPECT_NEAR(c.y(), 50.0, 1e-12);
+  EXPECT_NEAR(c.z(), 30.0, 1e-12);
+  // Three birds at x = -90, -80 and 90: through the seam their mean is at -93.33.
+  const std::vector<Vec3> three = {Vec3(-90, 0, 0), Vec3(-80, 0, 0), Vec3(90, 0, 0)};
+  const Vec3 c3 = flockCentroid(three, box);
+  const double a = 2 * std::numbers::pi / 200;  // radians per metre of x
+  const double expected =
+      -100 + std::atan2(std::sin(a * 10) + std::sin(a * 20) + std::sin(a * 190),
+                        std::cos(a * 10) + std::cos(a * 20) + std::cos(a * 190)) / a;
+  EXPECT_NEAR(c3.x(), expected, 1e-9);
+  EXPECT_NEAR(c3.x(), -93.3, 0.2);  // close to the mean of -90, -80 and -110
+  // Unwrapped, both are the arithmetic mean.
+  EXPECT_NEAR(flockCentroid(three, PeriodicBox{}).x(), -80.0 / 3, 1e-12);
+  EXPECT_EQ(flockCentroid({}, box), Vec3::Zero());
+}
+
 TEST(Flock2Perception, AvoidanceActsOnlyInsideTheAvoidRadius) {
   Fixture f({Vec3(0, 50, 0), Vec3(3, 50, 1)});  // the neighbour 3.16 m away, 18.4 deg right
   f.neighbours.count[0] = 1;

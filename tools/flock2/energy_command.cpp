@@ -40,6 +40,7 @@ const Row kRows[] = {
     {"P_mech", "W", &PowerTerms::mech},
     {"Ave. speed", "m/s", &PowerTerms::speed},
     {"thrust work F.v", "W", &PowerTerms::thrust_work},
+    {"social force work F.v", "W", &PowerTerms::social_work},
     {"drag work F.v", "W", &PowerTerms::drag_work},
     {"lift work F.v", "W", &PowerTerms::lift_work},
     {"gravity work F.v", "W", &PowerTerms::gravity_work},

@@ -46,7 +46,7 @@ PowerTerms birdPowers(const Flock& flock, std::size_t i, const Vec3& before, dou
     const Vec3 drag = v.norm() > 0 ? Vec3(-q * p.drag_coefficient_trim * v.normalized()) : Vec3::Zero();
     const Vec3 gravity(0.0, -p.mass * p.gravity, 0.0);
     out = residualPowers(t.social_force, lift, drag, gravity, v, p.mass, dt);
-    out.thrust_work = t.flight.force.dot(v);
+    out.social_work = t.social_force.dot(v);
     out.speed_band_work = t.speed_force.dot(v);
   } else {
     const AeroForces& a = t.flight.aero;
@@ -67,7 +67,8 @@ namespace {
 void accumulate(PowerTerms& s, const PowerTerms& t, double w = 1.0) {
   s.lift += w * t.lift, s.drag += w * t.drag, s.accel += w * t.accel, s.turn += w * t.turn;
   s.mech += w * t.mech, s.speed += w * t.speed;
-  s.thrust_work += w * t.thrust_work, s.drag_work += w * t.drag_work;
+  s.thrust_work += w * t.thrust_work, s.social_work += w * t.social_work;
+  s.drag_work += w * t.drag_work;
   s.lift_work += w * t.lift_work, s.gravity_work += w * t.gravity_work;
   s.speed_band_work += w * t.speed_band_work, s.induced_turn += w * t.induced_turn;
 }
@@ -93,18 +94,35 @@ PowerTerms EnergyMeter::flockMean() const {
   return m;
 }
 
-const std::vector<std::string>& powerColumns() {
-  static const std::vector<std::string> c = {
-      "P_lift_W",       "P_drag_W",      "P_accel_W",       "P_turn_W",
-      "P_mech_W",       "speed_mps",     "thrust_work_W",   "drag_work_W",
-      "lift_work_W",    "gravity_work_W", "speed_band_work_W", "induced_turn_W"};
-  return c;
+std::span<const PowerColumn> powerColumns() {
+  static constexpr PowerColumn kColumns[] = {
+      {"P_lift_W", &PowerTerms::lift},
+      {"P_drag_W", &PowerTerms::drag},
+      {"P_accel_W", &PowerTerms::accel},
+      {"P_turn_W", &PowerTerms::turn},
+      {"P_mech_W", &PowerTerms::mech},
+      {"speed_mps", &PowerTerms::speed},
+      {"thrust_work_W", &PowerTerms::thrust_work},
+      {"social_work_W", &PowerTerms::social_work},
+      {"drag_work_W", &PowerTerms::drag_work},
+      {"lift_work_W", &PowerTerms::lift_work},
+      {"gravity_work_W", &PowerTerms::gravity_work},
+      {"speed_band_work_W", &PowerTerms::speed_band_work},
+      {"induced_turn_W", &PowerTerms::induced_turn},
+  };
+  return kColumns;
+}
+
+std::vector<std::string> powerColumnNames() {
+  std::vector<std::string> names;
+  for (const PowerColumn& c : powerColumns()) names.emplace_back(c.name);
+  return names;
 }
 
 std::vector<double> powerValues(const PowerTerms& t) {
-  return {t.lift,        t.drag,      t.accel,        t.turn,         t.mech,
-          t.speed,       t.thrust_work, t.drag_work,  t.lift_work,    t.gravity_work,
-          t.speed_band_work, t.induced_turn};
+  std::vector<double> values;
+  for (const PowerColumn& c : powerColumns()) values.push_back(t.*c.value);
+  return values;
 }
 
 }  // namespace flock2

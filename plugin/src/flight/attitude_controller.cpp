@@ -84,8 +84,12 @@ AttitudeTarget attitudeTarget(const FlightModel& model, const BodyState& state,
   if (lift_size > 1e-3 * p.gravity) {
     lift_dir = lift / lift_size;
   } else {
-    lift_dir = perpendicularTo(frame.up, flow);  // near zero g: keep the current roll
-    lift_dir = lift_dir.squaredNorm() > 1e-12 ? lift_dir.normalized() : Vec3(kWorldUp);
+    // Near zero g: keep the current roll. If the body's up axis lies along the flow (a vertical
+    // airflow seen belly-first), its forward axis is across the flow instead; failing both, any
+    // direction across the flow (world up could be along a vertical flow itself).
+    lift_dir = perpendicularTo(frame.up, flow);
+    if (lift_dir.squaredNorm() <= 1e-12) lift_dir = perpendicularTo(frame.forward, flow);
+    lift_dir = lift_dir.squaredNorm() > 1e-12 ? Vec3(lift_dir.normalized()) : flow.unitOrthogonal();
   }
   const double cl = qa > 1e-9 ? p.mass * lift_size / qa : model.wing().maxLift();
   double alpha = model.wing().angleForLift(cl);
@@ -100,12 +104,30 @@ AttitudeTarget attitudeTarget(const FlightModel& model, const BodyState& state,
   r.col(2) = f_d.cross(u_d);
   t.orientation = Quat(r).normalized();
   t.bank = bankAngleOf({r.col(0), r.col(1), r.col(2)});
-  // The body turns with the path the commanded lift produces.
-  t.angular_velocity = speed > 1e-6 ? Vec3(flow.cross(lift + perpendicularTo(
-                                                              Vec3(0.0, -p.gravity, 0.0), flow)) /
-                                           speed)
-                                    : Vec3::Zero();
+  // The body turns with the path the commanded lift produces: a_perp / V. Below
+  // kMinTurnAirspeed the bird is not flying (a stall, a contact) and the rate would grow without
+  // bound as g / V; the rate is taken at that airspeed instead.
+  t.angular_velocity =
+      speed > 1e-6 ? Vec3(flow.cross(lift + perpendicularTo(Vec3(0.0, -p.gravity, 0.0), flow)) /
+                          std::max(speed, kMinTurnAirspeed))
+                   : Vec3::Zero();
   return t;
+}
+
+AttitudeStepCheck attitudeStepCheck(const FlightModel& model, double dt) {
+  const FlightParams& p = model.params();
+  const double omega_n = model.attitudeFrequency();
+  const double speed_ratio = p.max_speed / model.trimSpeed();
+  // Every stiffness is a multiple of omega_n^2, so the stiffest mode scales with the bandwidth.
+  const double stiffness_factor = std::sqrt(1.0 + p.dynamic_stability * speed_ratio * speed_ratio);
+  AttitudeStepCheck c;
+  c.omega = omega_n * stiffness_factor;
+  c.omega_dt = c.omega * dt;
+  const double zeta = p.attitude_damping / stiffness_factor;
+  c.limit = 2.0 / (zeta + std::sqrt(zeta * zeta + 1.0));
+  c.max_dt = c.limit / c.omega;
+  c.max_bandwidth = p.attitude_bandwidth * c.limit / c.omega_dt;
+  return c;
 }
 
 Mat3 worldInertia(const FlightModel& model, const Quat& orientation) {

@@ -58,9 +58,19 @@ WingProfile::WingProfile(const FlightParams& p)
 }
 
 double WingProfile::stallBlend(double alpha) const {
-  const double lo = std::exp(-sharpness_ * (alpha - stall_angle_));
-  const double hi = std::exp(sharpness_ * (alpha + stall_angle_));
-  return (1.0 + lo + hi) / ((1.0 + lo) * (1.0 + hi));
+  const double x_lo = -sharpness_ * (alpha - stall_angle_);
+  const double x_hi = sharpness_ * (alpha + stall_angle_);
+  if (x_lo < 700.0 && x_hi < 700.0) {  // exp() stays finite (it overflows above ~709)
+    const double lo = std::exp(x_lo), hi = std::exp(x_hi);
+    return (1.0 + lo + hi) / ((1.0 + lo) * (1.0 + hi));
+  }
+  // The same blend as 1 - (1 - s_lo)(1 - s_hi) with s = 1 / (1 + e^x), each logistic taken
+  // from e^-x when x is large, so a sharp stall (large stall_sharpness) cannot overflow.
+  auto logistic = [](double x) {  // 1 / (1 + e^x)
+    return x > 0 ? std::exp(-x) / (1.0 + std::exp(-x)) : 1.0 / (1.0 + std::exp(x));
+  };
+  const double s_lo = logistic(x_lo), s_hi = logistic(x_hi);
+  return s_lo + s_hi - s_lo * s_hi;
 }
 
 double WingProfile::liftCoefficient(double alpha) const {

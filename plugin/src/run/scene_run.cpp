@@ -456,7 +456,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   }
   if (energy) {
     std::vector<std::string> columns = {"bird"};
-    columns.insert(columns.end(), powerColumns().begin(), powerColumns().end());
+    for (const std::string& c : powerColumnNames()) columns.push_back(c);
     CsvWriter birds(options.out_dir / "energy_birds.csv", columns);
     for (std::size_t i = 0; i < energy->birds(); ++i) {
       std::vector<double> row = {double(i)};
@@ -464,7 +464,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
       row.insert(row.end(), v.begin(), v.end());
       birds.row(row);
     }
-    CsvWriter mean(options.out_dir / "energy.csv", powerColumns());
+    CsvWriter mean(options.out_dir / "energy.csv", powerColumnNames());
     mean.row(powerValues(energy->flockMean()));
     result.energy = energy->flockMean();
     result.energy_samples = energy->samples();

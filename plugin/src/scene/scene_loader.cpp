@@ -13,6 +13,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "flock2/flight/attitude_controller.hpp"
 #include "flock2/flight/flight_model.hpp"
 #include "flock2/render/image.hpp"
 #include "flock2/version.hpp"
@@ -471,6 +472,24 @@ std::string resolveMeshPath(const std::string& mesh, const toml::node* node, con
   return ec ? mesh : abs.lexically_normal().string();
 }
 
+// The attitude servo must be integrable at the substep (attitudeStepCheck): a scene whose
+// bandwidth is too high for its dt would only go non-finite some steps into the run.
+void checkAttitudeStep(const FlightModel& model, double dt, const TableReader& flight,
+                       const TableReader& sim, Context& ctx) {
+  const AttitudeStepCheck c = attitudeStepCheck(model, dt);
+  if (c.stable()) return;
+  char limits[160];
+  std::snprintf(limits, sizeof limits, "lower attitude_bandwidth below %.3g or dt below %.3g s",
+                c.max_bandwidth, c.max_dt);
+  ctx.error(flight.whereOf("attitude_bandwidth"),
+            flight.label("attitude_bandwidth") + fmt(model.params().attitude_bandwidth) +
+                " at dt " + fmt(dt) + " s (" + sim.whereOf("dt") +
+                ") is too fast for the step to integrate: the attitude servo's stiffest mode, " +
+                fmt(std::round(c.omega * 10) / 10) + " rad/s at max_speed, times dt is " +
+                fmt(std::round(c.omega_dt * 1000) / 1000) + ", above the stable " +
+                fmt(std::round(c.limit * 1000) / 1000) + "; " + limits);
+}
+
 // Checks that need several keys at once.
 void checkCombinations(Scene& s, Context& ctx, TableReader& sim, TableReader& world,
                        TableReader& flight, TableReader& output, std::vector<TableReader>& flocks) {
@@ -535,7 +554,7 @@ void checkCombinations(Scene& s, Context& ctx, TableReader& sim, TableReader& wo
                                                fmt(s.flight.max_speed) + " m/s)");
   } else {
     try {
-      FlightModel model(s.flightParams());
+      checkAttitudeStep(FlightModel(s.flightParams()), s.simulation.dt, flight, sim, ctx);
     } catch (const std::invalid_argument& e) {
       ctx.error(flight.whereOf("mass"), std::string("[flight] ") + e.what());
     }
@@ -673,7 +692,8 @@ void checkWorldObjects(const Scene& s, Context& ctx, TableReader& sim, TableRead
                 predator_flight.label("min_speed") + "must be below max_speed");
     } else {
       try {
-        FlightModel model(s.predatorFlightParams());
+        checkAttitudeStep(FlightModel(s.predatorFlightParams()), s.simulation.dt, predator_flight,
+                          sim, ctx);
       } catch (const std::invalid_argument& e) {
         ctx.error(predator_flight.whereOf("mass"), std::string("[predator_flight] ") + e.what());
       }

@@ -19,12 +19,13 @@ struct PowerTerms {
   double mech = 0;    ///< P_mech = P_lift + P_drag + P_accel + P_turn
   double speed = 0;   ///< s = |v|
   // The work-rate accounting: what each force delivers, F . v.
-  double thrust_work = 0;   ///< thrust (Flock2) or social + speed-band force (Reynolds). The
-                            ///< kinematic velocity rotation does no work and is in no term.
+  double thrust_work = 0;   ///< thrust (Flock2; 0 for Reynolds). The kinematic velocity
+                            ///< rotation does no work and is in no term.
+  double social_work = 0;   ///< Reynolds: the social force (0 for Flock2, which turns by torque)
   double drag_work = 0;     ///< drag (<= 0)
   double lift_work = 0;     ///< lift: non-zero where body-up lift is tilted off the flow
   double gravity_work = 0;  ///< gravity: -m g v_y
-  double speed_band_work = 0;  ///< Reynolds: the speed-band force's share of thrust_work
+  double speed_band_work = 0;  ///< Reynolds: the speed-band force that holds its speed floor
   /// Induced power of turning: the lift a wing needs for the path's actual perpendicular
   /// acceleration, 2 L^2 / (rho s pi b^2) (actuator disc, Pennycuick 1968), minus the same for
   /// weight support alone. Model-independent; zero in straight level flight.
@@ -63,8 +64,16 @@ class EnergyMeter {
   long samples_ = 0;
 };
 
-/// Column names and values of PowerTerms, in order (for CSV).
-const std::vector<std::string>& powerColumns();
+/// One CSV column of PowerTerms: its name (with the unit) and the member that fills it.
+struct PowerColumn {
+  const char* name;
+  double PowerTerms::* value;
+};
+/// Every PowerTerms member as a CSV column, in the order the files list them.
+std::span<const PowerColumn> powerColumns();
+/// The names of powerColumns(), for a CsvWriter's header.
+std::vector<std::string> powerColumnNames();
+/// The values of `t` in the order of powerColumns().
 std::vector<double> powerValues(const PowerTerms& t);
 
 }  // namespace flock2

@@ -25,6 +25,11 @@ TurnDemand demandFromRotation(const BodyFrame& frame, const Vec3& rotation);
 Quat demandRotation(const BodyFrame& frame, const TurnDemand& demand, double dt,
                     double reaction_time);
 
+/// The airspeed below which the target turn rate a_perp / V is taken at this airspeed [m/s].
+/// Ours: a bird this slow is not flying (stalled, or in contact), and g / V would otherwise ask
+/// for an unbounded rate, and so an unbounded torque, as V goes to 0.
+inline constexpr double kMinTurnAirspeed = 1.0;
+
 /// What the controller wants the body to do in this substep.
 struct AttitudeTarget {
   Vec3 deflected_heading = Vec3::Zero();  ///< F' of paper eq. 19 (body forward deflected)
@@ -55,6 +60,21 @@ Vec3 stabilityTorque(const FlightModel& model, const BodyFrame& frame, const Mat
 Vec3 controlTorque(const FlightModel& model, const BodyState& state, const AttitudeTarget& target,
                    const Mat3& world_inertia, const Vec3& airflow_direction,
                    double dynamic_pressure);
+
+/// Whether a substep `dt` [s] integrates the attitude servo stably. Bullet's semi-implicit
+/// Euler step of a damped oscillator x'' = -w^2 x - 2 zeta w x' is stable for
+/// w dt < 2 / (zeta + sqrt(zeta^2 + 1)) (its two eigenvalues inside the unit circle). The
+/// stiffest mode is the servo plus the weathercock torque at max_speed:
+/// w^2 = omega_n^2 (1 + k_s (v_max / v_trim)^2), with damping zeta omega_n / w.
+struct AttitudeStepCheck {
+  double omega = 0;          ///< w, the stiffest mode [rad/s]
+  double omega_dt = 0;       ///< w dt
+  double limit = 0;          ///< the largest stable w dt
+  double max_dt = 0;         ///< the largest stable dt at this bandwidth [s]
+  double max_bandwidth = 0;  ///< the largest stable attitude_bandwidth at this dt
+  bool stable() const { return omega_dt < limit; }
+};
+AttitudeStepCheck attitudeStepCheck(const FlightModel& model, double dt);
 
 /// World-frame inertia tensor R diag(I) R^T of a body [kg m^2].
 Mat3 worldInertia(const FlightModel& model, const Quat& orientation);

@@ -40,7 +40,9 @@ class FlightModel {
 struct AeroForces {
   Vec3 lift = Vec3::Zero();     ///< q A C_L(alpha) along the body up axis
   Vec3 drag = Vec3::Zero();     ///< q A C_D(alpha) against the airflow
-  Vec3 thrust = Vec3::Zero();   ///< thrust_factor * k_power along the direction of motion
+  /// thrust_factor * k_power along the airflow v - wind (eq. 23's direction of motion, through
+  /// the air; in still air along v)
+  Vec3 thrust = Vec3::Zero();
   Vec3 gravity = Vec3::Zero();  ///< m g along world -y
   double angle_of_attack = 0;   ///< alpha [rad], positive nose up relative to the airflow
   double airspeed = 0;          ///< |v - wind| [m/s]
