@@ -18,6 +18,10 @@ add_library(flock2
   src/social/target_integrator.cpp
   src/scene/scene.cpp
   src/scene/scene_loader.cpp
+  src/scene/scene_toml.cpp
+  src/scene/scene_checks.cpp
+  src/scene/scene_writer.cpp
+  src/scene/scene_schema.cpp
   src/scene/scene_world.cpp
   src/analysis/flock_metrics.cpp
   src/analysis/energy.cpp

@@ -11,6 +11,7 @@ add_executable(flock2_tests
   social/target_integrator_test.cpp
   social/flock2_perception_test.cpp
   scene/scene_loader_test.cpp
+  scene/scene_schema_test.cpp
   analysis/flock_metrics_test.cpp
   analysis/energy_test.cpp
   analysis/spectrum_test.cpp

@@ -53,8 +53,8 @@ TEST(AttitudeTarget, LevelTrimNeedsNoChange) {
 TEST(AttitudeTarget, CoordinatedTurnBanksByAtanOfVOmegaOverG) {
   const FlightModel model{FlightParams{}};
   const BodyState s = levelAt(10.0);
-  const double yaw = 0.05;                    // rad
-  const double rate = yaw / 0.25;             // T / k_r = 0.2 rad/s
+  const double yaw = 0.05;         // rad
+  const double rate = yaw / 0.25;  // T / k_r = 0.2 rad/s
   const AttitudeTarget t = attitudeTarget(model, s, {yaw, 0.0}, Vec3::Zero(), kDt);
   EXPECT_FALSE(t.lift_limited);
   EXPECT_NEAR(t.bank, std::atan(10.0 * rate / 9.8), 1e-4);  // 11.5 degrees, right wing down
@@ -69,8 +69,8 @@ TEST(AttitudeTarget, HardTurnIsLiftLimitedButKeepsTheWeight) {
   const AttitudeTarget t = attitudeTarget(model, s, {1.5, 0.0}, Vec3::Zero(), kDt);
   EXPECT_TRUE(t.lift_limited);
   EXPECT_NEAR(t.lift_accel.y(), 9.8, 1e-9);
-  EXPECT_NEAR(t.angle_of_attack, model.wing().angleForLift(0.9 * model.wing().maxLift() /
-                                                          std::cos(t.angle_of_attack)),
+  EXPECT_NEAR(t.angle_of_attack,
+              model.wing().angleForLift(0.9 * model.wing().maxLift() / std::cos(t.angle_of_attack)),
               2e-3);
   EXPECT_GT(t.bank, 55 * std::numbers::pi / 180);
   EXPECT_LT(t.bank, 70 * std::numbers::pi / 180);

@@ -122,11 +122,11 @@ TEST(SceneLoader, ImpossibleCombinations) {
 TEST(SceneLoader, ModelsAndSteering) {
   EXPECT_EQ(parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.model=reynolds"})
                 .simulation.model,
-            "reynolds");
+            SceneModel::kReynolds);
   EXPECT_EQ(
       parseScene(kMinimal, "t.toml", std::vector<std::string>{"simulation.steering=kinematic"})
           .simulation.steering,
-      "kinematic");
+      SceneSteering::kKinematic);
   EXPECT_NE(failure(kMinimal, {"simulation.model=reynolds", "simulation.steering=kinematic"})
                 .find("applies to model = \"flock2\" only"),
             std::string::npos);
@@ -302,7 +302,7 @@ fov = 290.0
 )";
   const Scene s = parseScene(text, "test.toml");
   ASSERT_EQ(s.obstacles.size(), 2u);
-  EXPECT_EQ(s.obstacles[0].shape, "cylinder");
+  EXPECT_EQ(s.obstacles[0].shape, ObstacleKind::kCylinder);
   EXPECT_EQ(s.obstacles[1].scale, Vec3(2.0, 1.0, 2.0));
   ASSERT_EQ(s.predators.size(), 1u);
   EXPECT_EQ(s.hunt.target, TargetRule::kIsolated);
@@ -318,7 +318,8 @@ TEST(SceneLoader, BadObstaclesAndPredatorsNameTheProblem) {
             "test.toml:10:9: [obstacle 0] mesh: shape = \"mesh\" needs a mesh file "
             "(mesh = \"path/to/file.obj\")");
   EXPECT_EQ(failure(base + "shape = \"sphere\"\nsize = [1.0, 2.0, 3.0]\n"),
-            "test.toml:11:8: [obstacle 0] size: does not apply to shape = \"sphere\"");
+            "test.toml:11:8: [obstacle 0] size: does not apply to shape = \"sphere\" (only to shape = "
+            "\"box\")");
   EXPECT_EQ(failure(base + "shape = \"capsule\"\nradius = 3.0\nheight = 4.0\n"),
             "test.toml:12:10: [obstacle 0] height: a capsule's height (caps included) must be at "
             "least 2 radius (6.0 m)");
@@ -338,7 +339,7 @@ TEST(SceneLoader, BadObstaclesAndPredatorsNameTheProblem) {
 
 TEST(SceneLoader, RenderSettingsAndAnUnknownBirdMeshPath) {
   const Scene s = parseScene(kMinimal, "test.toml", std::vector<std::string>{"render.look=dart"});
-  EXPECT_EQ(s.render.look, "dart");
+  EXPECT_EQ(s.render.look, RenderLook::kDart);
   EXPECT_EQ(s.render.bird_mesh.substr(s.render.bird_mesh.size() - 19), "meshes/starling.obj");
   EXPECT_EQ(failure(kMinimal, {"output.render=true", "render.bird_mesh=/no/such/bird.obj"}),
             "--set render.bird_mesh: [render] bird_mesh: /no/such/bird.obj: no such file");

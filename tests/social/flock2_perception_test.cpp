@@ -44,8 +44,7 @@ struct Fixture {
 TEST(Flock2Perception, TheDemandIsTheSumOfEveryTermOnTheSphere) {
   // Bird 0 at 8 m above the ground band's top, with 3 neighbours around it and a flock centroid
   // far behind: avoidance, alignment, cohesion, boundary and the ground band all act at once.
-  std::vector<Vec3> positions = {Vec3(0, 8, 0), Vec3(1.5, 8.5, 0.5), Vec3(3, 9, -2),
-                                 Vec3(2, 7, 3)};
+  std::vector<Vec3> positions = {Vec3(0, 8, 0), Vec3(1.5, 8.5, 0.5), Vec3(3, 9, -2), Vec3(2, 7, 3)};
   for (int k = 0; k < 10; ++k) positions.push_back(Vec3(-50, 20, 10));
   Fixture f(positions);
   f.snapshot.velocity[1] = Vec3(8, 1, 4);
@@ -97,7 +96,8 @@ TEST(Flock2Perception, TheFlockCentroidIsTheCircularMeanAlongWrappedAxes) {
   const double a = 2 * std::numbers::pi / 200;  // radians per metre of x
   const double expected =
       -100 + std::atan2(std::sin(a * 10) + std::sin(a * 20) + std::sin(a * 190),
-                        std::cos(a * 10) + std::cos(a * 20) + std::cos(a * 190)) / a;
+                        std::cos(a * 10) + std::cos(a * 20) + std::cos(a * 190)) /
+                 a;
   EXPECT_NEAR(c3.x(), expected, 1e-9);
   EXPECT_NEAR(c3.x(), -93.3, 0.2);  // close to the mean of -90, -80 and -110
   // Unwrapped, both are the arithmetic mean.

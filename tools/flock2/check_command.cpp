@@ -11,6 +11,7 @@
 
 #include "cli_checks.hpp"
 #include "flock2/scene/scene_loader.hpp"
+#include "flock2/scene/scene_schema.hpp"
 #include "run_command.hpp"
 #include "run_estimate.hpp"
 #include "run_outputs.hpp"
@@ -53,7 +54,7 @@ int runCheck(const CheckOptions& o) {
   const double birds = double(scene.birdCount());
   std::printf("check: %s is valid: %s birds, %.6g s at dt %.6g s = %s steps, model %s%s\n",
               o.scene.c_str(), withCommas(birds).c_str(), scene.simulation.duration, dt,
-              withCommas(double(steps)).c_str(), scene.simulation.model.c_str(),
+              withCommas(double(steps)).c_str(), nameOf(scene.simulation.model),
               scene.warnings.empty() ? "" : " (see the warnings above)");
 
   // The files, with the size of the one that can grow large.
@@ -88,7 +89,7 @@ int runCheck(const CheckOptions& o) {
         scene.output.observables || scene.output.spectrum ? " and the analyses" : "");
   } else {
     std::printf("estimate: none (no %s rows in %s; flock2 bench --csv FILE writes them)\n",
-                scene.simulation.model.c_str(), bench_csv.string().c_str());
+                nameOf(scene.simulation.model), bench_csv.string().c_str());
   }
   std::printf("run it: flock2 run %s%s; a still of the spawn: flock2 check %s --frame 0\n",
               o.scene.c_str(), o.sets.empty() ? "" : " --set ...", o.scene.c_str());

@@ -35,16 +35,20 @@ int runDemo(const DemoOptions& o) {
   for (int i = 0; i < 3; ++i) flock.addBird({Vec3(0.0, 50.0, 20.0 * i), Vec3(10.0, 0.0, 0.0)});
   const double pi = std::numbers::pi;
   const ScriptedTurn script[] = {
-      {2.0, 1, pi / 2}, {6.0, 1, 0.0}, {3.0, 2, pi}, {8.0, 2, 0.0},
+      {2.0, 1, pi / 2},
+      {6.0, 1, 0.0},
+      {3.0, 2, pi},
+      {8.0, 2, 0.0},
   };
 
-  std::printf("flock2 demo: 3 birds, dt %.3f s, %.1f s; bird 0 straight, bird 1 turns 90 deg "
-              "right at 2 s and back at 6 s, bird 2 turns 180 deg at 3 s and back at 8 s\n",
-              o.dt, o.duration);
+  std::printf(
+      "flock2 demo: 3 birds, dt %.3f s, %.1f s; bird 0 straight, bird 1 turns 90 deg "
+      "right at 2 s and back at 6 s, bird 2 turns 180 deg at 3 s and back at 8 s\n",
+      o.dt, o.duration);
   std::printf("%7s %4s %9s %9s %8s %9s %8s %8s %8s %8s\n", "t[s]", "bird", "speed", "height",
               "bank", "heading", "P_lift", "P_drag", "P_thrust", "alpha");
-  std::printf("%7s %4s %9s %9s %8s %9s %8s %8s %8s %8s\n", "", "", "[m/s]", "[m]", "[deg]",
-              "[deg]", "[W]", "[W]", "[W]", "[deg]");
+  std::printf("%7s %4s %9s %9s %8s %9s %8s %8s %8s %8s\n", "", "", "[m/s]", "[m]", "[deg]", "[deg]",
+              "[W]", "[W]", "[W]", "[deg]");
   const long steps = std::lround(o.duration / o.dt);
   const long every = std::max(1L, std::lround(o.every / o.dt));
   for (long step = 0; step <= steps; ++step) {
@@ -57,12 +61,11 @@ int runDemo(const DemoOptions& o) {
         const BirdTelemetry& tel = flock.telemetry(i);
         const BodyState st = flock.snapshot().state(i);
         const AeroForces& a = tel.flight.aero;
-        std::printf("%7.2f %4zu %9.3f %9.3f %8.2f %9.2f %8.3f %8.3f %8.3f %8.3f\n", t, i,
-                    st.velocity.norm(), st.position.y(),
-                    bankAngleOf(BodyFrame::of(st.orientation)) * kDeg,
-                    headingOf(st.velocity) * kDeg, a.lift.norm() * a.airspeed,
-                    a.drag.norm() * a.airspeed, a.thrust.norm() * a.airspeed,
-                    a.angle_of_attack * kDeg);
+        std::printf(
+            "%7.2f %4zu %9.3f %9.3f %8.2f %9.2f %8.3f %8.3f %8.3f %8.3f\n", t, i,
+            st.velocity.norm(), st.position.y(), bankAngleOf(BodyFrame::of(st.orientation)) * kDeg,
+            headingOf(st.velocity) * kDeg, a.lift.norm() * a.airspeed, a.drag.norm() * a.airspeed,
+            a.thrust.norm() * a.airspeed, a.angle_of_attack * kDeg);
       }
     }
     if (step < steps) world.stepSimulation(btScalar(o.dt), 1, btScalar(o.dt));

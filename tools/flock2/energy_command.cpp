@@ -18,19 +18,23 @@ namespace fs = std::filesystem;
 struct Column {
   const char* scene;  // file stem under the scenes folder
   const char* title;
-  double paper[6];    // P_lift, P_drag, P_accel, P_turn, P_mech, speed
+  double paper[6];  // P_lift, P_drag, P_accel, P_turn, P_mech, speed
 };
 
 const Column kColumns[] = {
-    {"energy-flock2", "Flock2, torque-driven (this project)", {7.80, 2.62, 0.0035, 0.00008, 10.42, 10.02}},
-    {"energy-kinematic", "Flock2, kinematic comparison mode", {7.80, 2.62, 0.0035, 0.00008, 10.42, 10.02}},
+    {"energy-flock2",
+     "Flock2, torque-driven (this project)",
+     {7.80, 2.62, 0.0035, 0.00008, 10.42, 10.02}},
+    {"energy-kinematic",
+     "Flock2, kinematic comparison mode",
+     {7.80, 2.62, 0.0035, 0.00008, 10.42, 10.02}},
     {"energy-reynolds", "Reynolds", {8.30, 2.51, 0.0020, 0.0320, 10.84, 10.18}},
 };
 
 struct Row {
   const char* name;
   const char* unit;
-  double PowerTerms::* field;
+  double PowerTerms::*field;
 };
 const Row kRows[] = {
     {"P_lift", "W", &PowerTerms::lift},
@@ -63,18 +67,28 @@ void writePlots(const fs::path& out) {
      << "set output '" << d << "/fig5_pmech_vs_speed.png'\n"
      << "set title 'Mechanical power per bird (paper Fig. 5), mean over the 20 s window'\n"
      << "set xlabel 'speed [m/s]'\nset ylabel 'P_{mech} [W]'\n"
-     << "plot '" << d << "/energy-flock2/energy_birds.csv' every ::1 using 7:6 with points pt 7 ps 0.25 lc rgb '#1f77b4' title 'Flock2 torque', \\\n"
-     << "     '" << d << "/energy-kinematic/energy_birds.csv' every ::1 using 7:6 with points pt 7 ps 0.25 lc rgb '#2ca02c' title 'Flock2 kinematic', \\\n"
-     << "     '" << d << "/energy-reynolds/energy_birds.csv' every ::1 using 7:6 with points pt 7 ps 0.25 lc rgb '#d62728' title 'Reynolds'\n"
+     << "plot '" << d
+     << "/energy-flock2/energy_birds.csv' every ::1 using 7:6 with points pt 7 ps 0.25 lc rgb "
+        "'#1f77b4' title 'Flock2 torque', \\\n"
+     << "     '" << d
+     << "/energy-kinematic/energy_birds.csv' every ::1 using 7:6 with points pt 7 ps 0.25 lc rgb "
+        "'#2ca02c' title 'Flock2 kinematic', \\\n"
+     << "     '" << d
+     << "/energy-reynolds/energy_birds.csv' every ::1 using 7:6 with points pt 7 ps 0.25 lc rgb "
+        "'#d62728' title 'Reynolds'\n"
      << "set output '" << d << "/fig6_pturn_vs_speed.png'\n"
-     << "set multiplot layout 3,1 title 'Turning power per bird (paper Fig. 6): the paper''s P_{turn} (points) and the induced power of turning (crosses)'\n"
+     << "set multiplot layout 3,1 title 'Turning power per bird (paper Fig. 6): the paper''s "
+        "P_{turn} (points) and the induced power of turning (crosses)'\n"
      << "set ylabel 'power [W]'\n";
   const char* names[] = {"energy-flock2", "energy-kinematic", "energy-reynolds"};
   const char* titles[] = {"Flock2 torque", "Flock2 kinematic", "Reynolds"};
   for (int i = 0; i < 3; ++i) {
     gp << "set title '" << titles[i] << "'\n"
-       << "plot '" << d << "/" << names[i] << "/energy_birds.csv' every ::1 using 7:5 with points pt 7 ps 0.3 lc rgb '#d62728' title 'P_{turn} (eq. 29)', \\\n"
-       << "     '' every ::1 using 7:13 with points pt 1 ps 0.4 lc rgb '#1f77b4' title 'induced power of turning'\n";
+       << "plot '" << d << "/" << names[i]
+       << "/energy_birds.csv' every ::1 using 7:5 with points pt 7 ps 0.3 lc rgb '#d62728' title "
+          "'P_{turn} (eq. 29)', \\\n"
+       << "     '' every ::1 using 7:13 with points pt 1 ps 0.4 lc rgb '#1f77b4' title 'induced "
+          "power of turning'\n";
   }
   gp << "unset multiplot\n";
   runGnuplot(script, gp.str());
@@ -95,7 +109,8 @@ int runEnergy(const EnergyOptions& o) {
   // table.csv and table.md
   std::ofstream csv(out / "table.csv"), md(out / "table.md");
   csv << "quantity,unit,flock2_torque,flock2_kinematic,reynolds,paper_flock2,paper_reynolds\n";
-  md << "| quantity | unit | Flock2 torque (ours) | Flock2 kinematic | Reynolds | paper F2 | paper REY |\n"
+  md << "| quantity | unit | Flock2 torque (ours) | Flock2 kinematic | Reynolds | paper F2 | paper "
+        "REY |\n"
      << "|---|---|---:|---:|---:|---:|---:|\n";
   for (std::size_t r = 0; r < std::size(kRows); ++r) {
     const Row& row = kRows[r];
@@ -111,19 +126,23 @@ int runEnergy(const EnergyOptions& o) {
     md << " | " << (paper ? num(kColumns[0].paper[r]) : "–") << " | "
        << (paper ? num(kColumns[2].paper[r]) : "–") << " |\n";
   }
-  md << "\n" << (*scenes)[0].birdCount() << " birds per model; means over birds of each bird's mean over ("
+  md << "\n"
+     << (*scenes)[0].birdCount() << " birds per model; means over birds of each bird's mean over ("
      << (*scenes)[0].simulation.settle_time << ", " << (*scenes)[0].simulation.duration
      << "] s. Paper: Table 1 (its Flock2 figure comes from the author's program, whose steering "
         "is kinematic).\n";
   csv.close();
   md.close();
   writePlots(out);
-  std::printf("%s", [&] {
-    std::ifstream in(out / "table.md");
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }().c_str());
-  std::printf("outputs: %s/{table.csv, table.md, fig5_pmech_vs_speed.png, fig6_pturn_vs_speed.png}\n",
-              out.string().c_str());
+  std::printf("%s",
+              [&] {
+                std::ifstream in(out / "table.md");
+                return std::string(std::istreambuf_iterator<char>(in), {});
+              }()
+                  .c_str());
+  std::printf(
+      "outputs: %s/{table.csv, table.md, fig5_pmech_vs_speed.png, fig6_pturn_vs_speed.png}\n",
+      out.string().c_str());
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "cli_checks.hpp"
 #include "demo.hpp"
 #include "energy_command.hpp"
+#include "flock2/scene/scene_schema.hpp"
 #include "flock2/version.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
@@ -227,6 +228,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   analyze_cmd->add_flag("--quiet", analyze.quiet, "No progress line");
 
+  CLI::App* reference_cmd = app.add_subcommand(
+      "reference",
+      "Print the scene reference (every table and key with unit, default, allowed values and "
+      "meaning) as Markdown; the README's scene reference is this output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -239,6 +245,10 @@ int main(int argc, char** argv) {
     // Unknown flags, missing values, bad numbers: one line naming the problem, exit code 2.
     std::fprintf(stderr, "error: %s (see flock2 --help)\n", e.what());
     return 2;
+  }
+  if (*reference_cmd) {
+    std::fputs(flock2::sceneReferenceMarkdown().c_str(), stdout);
+    return 0;
   }
   if (*analyze_cmd) return flock2::cli::runAnalyze(analyze);
   if (*check_cmd) return flock2::cli::runCheck(check);

@@ -1,5 +1,7 @@
 #include "run_estimate.hpp"
 
+#include "flock2/scene/scene_schema.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -90,8 +92,8 @@ std::filesystem::path defaultBenchmarks() {
 std::optional<RunEstimate> estimateRun(const Scene& scene, int threads,
                                        const std::filesystem::path& benchmarks) {
   const double birds = double(scene.birdCount());
-  const auto row = closestBenchmark(readBenchmarks(benchmarks), scene.simulation.model, threads,
-                                    std::max(1.0, birds));
+  const auto row = closestBenchmark(readBenchmarks(benchmarks), nameOf(scene.simulation.model),
+                                    threads, std::max(1.0, birds));
   if (!row) return std::nullopt;
   const double steps = std::round(scene.simulation.duration / scene.simulation.dt);
   return RunEstimate{birds * steps / row->bird_steps_per_s,

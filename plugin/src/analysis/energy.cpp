@@ -15,8 +15,8 @@ PowerTerms residualPowers(const Vec3& model_force, const Vec3& lift, const Vec3&
   const Vec3 residual = model_force - lift - drag - gravity;  // eq. 26
   const Vec3 dv = residual * dt / mass;                       // eq. 27
   const double along = dv.dot(dir);
-  t.accel = residual.norm() * along;                          // eq. 28
-  t.turn = residual.norm() * (dv - along * dir).norm();       // eq. 29
+  t.accel = residual.norm() * along;                     // eq. 28
+  t.turn = residual.norm() * (dv - along * dir).norm();  // eq. 29
   t.mech = t.lift + t.drag + t.accel + t.turn;
   return t;
 }
@@ -43,7 +43,8 @@ PowerTerms birdPowers(const Flock& flock, std::size_t i, const Vec3& before, dou
     // Reynolds: lift vertical and drag against the motion, emulated for the analysis only.
     const double q = 0.5 * p.air_density * v.squaredNorm() * p.wing_area;
     const Vec3 lift(0.0, q * p.lift_coefficient_trim, 0.0);
-    const Vec3 drag = v.norm() > 0 ? Vec3(-q * p.drag_coefficient_trim * v.normalized()) : Vec3::Zero();
+    const Vec3 drag =
+        v.norm() > 0 ? Vec3(-q * p.drag_coefficient_trim * v.normalized()) : Vec3::Zero();
     const Vec3 gravity(0.0, -p.mass * p.gravity, 0.0);
     out = residualPowers(t.social_force, lift, drag, gravity, v, p.mass, dt);
     out.social_work = t.social_force.dot(v);
@@ -90,7 +91,8 @@ PowerTerms EnergyMeter::birdMean(std::size_t i) const {
 
 PowerTerms EnergyMeter::flockMean() const {
   PowerTerms m;
-  for (std::size_t i = 0; i < sums_.size(); ++i) accumulate(m, birdMean(i), 1.0 / double(sums_.size()));
+  for (std::size_t i = 0; i < sums_.size(); ++i)
+    accumulate(m, birdMean(i), 1.0 / double(sums_.size()));
   return m;
 }
 

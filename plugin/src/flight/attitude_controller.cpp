@@ -22,7 +22,9 @@ Vec3 rotationBetween(const Vec3& a, const Vec3& b) {
   return (std::atan2(s, a.dot(b)) / s) * axis;
 }
 
-Vec3 perpendicularTo(const Vec3& v, const Vec3& unit) { return v - v.dot(unit) * unit; }
+Vec3 perpendicularTo(const Vec3& v, const Vec3& unit) {
+  return v - v.dot(unit) * unit;
+}
 
 }  // namespace
 

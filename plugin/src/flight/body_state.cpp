@@ -14,7 +14,9 @@ double wrapAngle(double radians) {
   return wrapped;
 }
 
-double headingOf(const Vec3& direction) { return std::atan2(direction.z(), direction.x()); }
+double headingOf(const Vec3& direction) {
+  return std::atan2(direction.z(), direction.x());
+}
 
 double pathAngleOf(const Vec3& direction) {
   const double n = direction.norm();

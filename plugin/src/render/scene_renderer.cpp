@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "flock2/bullet/flock.hpp"
+#include "flock2/scene/scene_schema.hpp"
 #include "flock2/scene/scene_world.hpp"
 #include "flock2/social/flock2_perception.hpp"
 
@@ -64,13 +65,13 @@ SceneRenderer::~SceneRenderer() = default;
 Camera SceneRenderer::cameraAt(double time) const {
   Camera c;
   c.fov = settings_.fov;
-  if (settings_.camera == "fixed") {
+  if (settings_.camera == CameraMode::kFixed) {
     c.position = settings_.position;
     c.target = settings_.target;
     return c;
   }
   c.target = centroid_;
-  if (settings_.camera == "orbit") {
+  if (settings_.camera == CameraMode::kOrbit) {
     const double a = 2 * std::numbers::pi * time / settings_.orbit_period;
     c.position = centroid_ + Vec3(settings_.distance * std::cos(a), settings_.elevation,
                                   settings_.distance * std::sin(a));
@@ -94,16 +95,16 @@ Image SceneRenderer::render(double time) {
   for (std::size_t i = 0; i < n; ++i)
     bird_positions_[i] = centroid_ + box.displacement(centroid_, birds_.position[i]);
   bird_colours_.assign(n, kBird);
-  const std::string& mode = settings_.colour;
-  if (mode == "boundary") {
+  const RenderColour mode = settings_.colour;
+  if (mode == RenderColour::kBoundary) {
     const auto active = scene_.boundaryActive();
     for (std::size_t i = 0; i < n && i < active.size(); ++i)
       if (active[i]) bird_colours_[i] = kBoundary;
-  } else if (mode == "reacting" && scene_.escape()) {
+  } else if (mode == RenderColour::kReacting && scene_.escape()) {
     const auto reacting = scene_.escape()->reacting();
     for (std::size_t i = 0; i < n && i < reacting.size(); ++i)
       if (reacting[i]) bird_colours_[i] = kReacting;
-  } else if (mode == "acceleration") {
+  } else if (mode == RenderColour::kAcceleration) {
     for (std::size_t i = 0; i < n; ++i) {
       bird_colours_[i] =
           rampColour(flock.telemetry(i).angular_acceleration.norm() / settings_.acceleration_max);
@@ -115,7 +116,7 @@ Image SceneRenderer::render(double time) {
   frame.ground = scene_.scene().world.ground;
   frame.ground_height = scene_.scene().world.ground_height;
   frame.statics = statics_;
-  const BirdLook look = settings_.look == "dart" ? BirdLook::kDart : BirdLook::kMesh;
+  const BirdLook look = settings_.look == RenderLook::kDart ? BirdLook::kDart : BirdLook::kMesh;
   frame.groups.push_back({bird_mesh_, look, float(settings_.bird_scale), bird_positions_,
                           birds_.orientation, bird_colours_});
   const std::vector<Colour> predator_colour = {kPredator};
@@ -131,9 +132,10 @@ Image SceneRenderer::render(double time) {
   Image image = renderer_.render(frame);
   const int scale = std::max(1, image.height / 240);
   char label[96];
-  std::snprintf(label, sizeof label, "t %.2f s  %zu birds  %s", time, n, mode.c_str());
+  std::snprintf(label, sizeof label, "t %.2f s  %zu birds  %s", time, n, nameOf(mode));
   drawLabel(image, 4 * scale, 4 * scale, label, scale, Colour(0.1f, 0.1f, 0.1f));
-  if (mode == "acceleration") drawRampLegend(image, 0.0, settings_.acceleration_max, "rad/s^2");
+  if (mode == RenderColour::kAcceleration)
+    drawRampLegend(image, 0.0, settings_.acceleration_max, "rad/s^2");
   return image;
 }
 

@@ -122,7 +122,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   btSequentialImpulseConstraintSolver solver;
   ParallelDynamicsWorld world(&dispatcher, &broadphase, &solver, &config,
                               std::max(1, options.threads));
-  world.setGravity(btVector3(0, btScalar(-scene.flight.gravity), 0));  // birds apply their own
+  world.setGravity(btVector3(0, btScalar(-scene.world.gravity), 0));  // birds apply their own
   std::unique_ptr<SceneInstance> instance = addSceneToWorld(world, scene, options.threads);
   Flock& flock = instance->flock();
 
@@ -324,7 +324,7 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   FieldParams field;
   field.link_distance = scene.output.cluster_distance;
   field.min_subflock = int(scene.output.min_subflock);
-  field.gravity = Vec3(0, -scene.flight.gravity, 0);
+  field.gravity = Vec3(0, -scene.world.gravity, 0);
   const long observables_every = std::max(1L, std::lround(scene.output.observables_interval / dt));
   if (scene.output.observables) {
     observables.emplace(options.out_dir / "observables.csv", observableColumns());

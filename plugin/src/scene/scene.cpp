@@ -16,6 +16,8 @@ std::int64_t Scene::birdCount() const {
 FlightParams Scene::flightParams() const {
   FlightParams p = flight;
   p.stall_angle = stall_angle_deg * kRadPerDeg;
+  p.air_density = world.air_density;  // one air and one gravity: [world]
+  p.gravity = world.gravity;
   return p;
 }
 
@@ -29,13 +31,6 @@ NeighbourParams Scene::neighbourParams() const {
 
 SocialParams Scene::socialParams() const {
   SocialParams p = social;
-  p.targets = targets == "integrating" ? TargetReading::kIntegrating : TargetReading::kLiteral;
-  p.boundary_centroid = boundary_centroid == "visible"      ? BoundaryCentroid::kVisible
-                        : boundary_centroid == "neighbours" ? BoundaryCentroid::kNeighbours
-                                                            : BoundaryCentroid::kFlock;
-  p.bearing_frame = bearing_frame == "motion" ? BearingFrame::kMotion : BearingFrame::kBody;
-  p.boundary_weight =
-      boundary_weight == "centrality" ? BoundaryWeight::kCentrality : BoundaryWeight::kCount;
   p.integrator.max_heading_error = max_heading_error_deg * kRadPerDeg;
   p.integrator.pitch_min = pitch_target_min_deg * kRadPerDeg;
   p.integrator.pitch_max = pitch_target_max_deg * kRadPerDeg;
@@ -57,8 +52,8 @@ AltitudeLimits Scene::altitudeLimits() const {
 FlightParams Scene::predatorFlightParams() const {
   FlightParams p = predator_flight;
   p.stall_angle = predator_stall_angle_deg * kRadPerDeg;
-  p.air_density = flight.air_density;  // one air and one gravity: [world]
-  p.gravity = flight.gravity;
+  p.air_density = world.air_density;
+  p.gravity = world.gravity;
   return p;
 }
 

@@ -58,15 +58,15 @@ void addObstacles(ObstacleField& field, const Scene& scene) {
       meshes;
   for (const ObstacleSpec& o : scene.obstacles) {
     ObstacleShape shape;
-    if (o.shape == "box") {
+    if (o.shape == ObstacleKind::kBox) {
       shape.kind = ObstacleShape::Kind::kBox;
       shape.size = o.size;
-    } else if (o.shape == "sphere") {
+    } else if (o.shape == ObstacleKind::kSphere) {
       shape.kind = ObstacleShape::Kind::kSphere;
       shape.radius = o.radius;
-    } else if (o.shape == "cylinder" || o.shape == "capsule") {
-      shape.kind =
-          o.shape == "cylinder" ? ObstacleShape::Kind::kCylinder : ObstacleShape::Kind::kCapsule;
+    } else if (o.shape == ObstacleKind::kCylinder || o.shape == ObstacleKind::kCapsule) {
+      shape.kind = o.shape == ObstacleKind::kCylinder ? ObstacleShape::Kind::kCylinder
+                                                      : ObstacleShape::Kind::kCapsule;
       shape.radius = o.radius;
       shape.height = o.height;
     } else {
@@ -113,14 +113,15 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
   // n_i matters only up to B (the boundary weight is 0 from there on), and not at all for
   // Reynolds or without the boundary term: count up to what is used.
   NeighbourParams neighbours = scene.neighbourParams();
-  const bool boundary_used = scene.simulation.model == "flock2" && scene.social.boundary > 0 &&
-                             scene.social.boundary_size > 0;
+  const bool boundary_used = scene.simulation.model == SceneModel::kFlock2 &&
+                             scene.social.boundary > 0 && scene.social.boundary_size > 0;
   neighbours.count_cap = std::max(
       {1, neighbours.neighbours, boundary_used ? int(std::ceil(scene.social.boundary_size)) : 0});
-  neighbours.visible_offset = boundary_used && scene.boundary_centroid == "visible";
+  neighbours.visible_offset =
+      boundary_used && scene.social.boundary_centroid == BoundaryCentroid::kVisible;
   flock.enableNeighbourSearch(neighbours);
   flock.setThreads(threads);
-  if (scene.simulation.model == "reynolds") {
+  if (scene.simulation.model == SceneModel::kReynolds) {
     inst->reynolds_ = std::make_unique<ReynoldsPerception>(
         scene.reynolds, scene.flight.mass, box, scene.altitudeLimits(), scene.social.ground_band,
         scene.social.ceiling_band);
@@ -137,8 +138,8 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
       inst->chain_->add(inst->avoidance_.get());
     }
     flock.setDemandSource(inst->chain_.get());
-    flock.setSteering(scene.simulation.steering == "kinematic" ? Steering::kKinematic
-                                                               : Steering::kTorque);
+    flock.setSteering(scene.simulation.steering == SceneSteering::kKinematic ? Steering::kKinematic
+                                                                             : Steering::kTorque);
   }
 
   // Spawns: per bird, position draws then one heading draw, flocks in file order.
@@ -147,7 +148,7 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
   for (const FlockSpawn& f : scene.flocks) {
     for (std::int64_t b = 0; b < f.count; ++b) {
       Vec3 offset;
-      if (f.shape == "ball") {
+      if (f.shape == SpawnShape::kBall) {
         do {
           offset = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
         } while (offset.squaredNorm() > 1.0);

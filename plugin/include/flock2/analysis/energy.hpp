@@ -12,19 +12,19 @@ namespace flock2 {
 /// Power terms of one bird in one substep [W] (speed [m/s]).
 struct PowerTerms {
   // The paper's residual-force accounting (section 3.1, eqs. 26-29).
-  double lift = 0;    ///< P_lift = |F_lift| s
-  double drag = 0;    ///< P_drag = |F_drag| s
-  double accel = 0;   ///< P_accel = |F_res| (dv . v^), dv = F_res dt / m
-  double turn = 0;    ///< P_turn = |F_res| |dv - (dv . v^) v^|
-  double mech = 0;    ///< P_mech = P_lift + P_drag + P_accel + P_turn
-  double speed = 0;   ///< s = |v|
+  double lift = 0;   ///< P_lift = |F_lift| s
+  double drag = 0;   ///< P_drag = |F_drag| s
+  double accel = 0;  ///< P_accel = |F_res| (dv . v^), dv = F_res dt / m
+  double turn = 0;   ///< P_turn = |F_res| |dv - (dv . v^) v^|
+  double mech = 0;   ///< P_mech = P_lift + P_drag + P_accel + P_turn
+  double speed = 0;  ///< s = |v|
   // The work-rate accounting: what each force delivers, F . v.
-  double thrust_work = 0;   ///< thrust (Flock2; 0 for Reynolds). The kinematic velocity
-                            ///< rotation does no work and is in no term.
-  double social_work = 0;   ///< Reynolds: the social force (0 for Flock2, which turns by torque)
-  double drag_work = 0;     ///< drag (<= 0)
-  double lift_work = 0;     ///< lift: non-zero where body-up lift is tilted off the flow
-  double gravity_work = 0;  ///< gravity: -m g v_y
+  double thrust_work = 0;      ///< thrust (Flock2; 0 for Reynolds). The kinematic velocity
+                               ///< rotation does no work and is in no term.
+  double social_work = 0;      ///< Reynolds: the social force (0 for Flock2, which turns by torque)
+  double drag_work = 0;        ///< drag (<= 0)
+  double lift_work = 0;        ///< lift: non-zero where body-up lift is tilted off the flow
+  double gravity_work = 0;     ///< gravity: -m g v_y
   double speed_band_work = 0;  ///< Reynolds: the speed-band force that holds its speed floor
   /// Induced power of turning: the lift a wing needs for the path's actual perpendicular
   /// acceleration, 2 L^2 / (rho s pi b^2) (actuator disc, Pennycuick 1968), minus the same for
@@ -67,7 +67,7 @@ class EnergyMeter {
 /// One CSV column of PowerTerms: its name (with the unit) and the member that fills it.
 struct PowerColumn {
   const char* name;
-  double PowerTerms::* value;
+  double PowerTerms::*value;
 };
 /// Every PowerTerms member as a CSV column, in the order the files list them.
 std::span<const PowerColumn> powerColumns();

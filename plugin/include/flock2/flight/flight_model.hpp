@@ -38,8 +38,8 @@ class FlightModel {
 
 /// The four forces on a bird in one substep [N], world frame, with the quantities that set them.
 struct AeroForces {
-  Vec3 lift = Vec3::Zero();     ///< q A C_L(alpha) along the body up axis
-  Vec3 drag = Vec3::Zero();     ///< q A C_D(alpha) against the airflow
+  Vec3 lift = Vec3::Zero();  ///< q A C_L(alpha) along the body up axis
+  Vec3 drag = Vec3::Zero();  ///< q A C_D(alpha) against the airflow
   /// thrust_factor * k_power along the airflow v - wind (eq. 23's direction of motion, through
   /// the air; in still air along v)
   Vec3 thrust = Vec3::Zero();

@@ -8,10 +8,10 @@ namespace flock2 {
 
 /// Force and torque for one bird and one substep, with the telemetry that explains them.
 struct FlightOutput {
-  Vec3 force = Vec3::Zero();   ///< lift + drag + thrust + gravity [N], world
-  Vec3 torque = Vec3::Zero();  ///< control + restoring torque [N m], world
-  AeroForces aero;             ///< the four forces and alpha, airspeed, thrust factor
-  AttitudeTarget target;       ///< F', commanded attitude, bank, angle of attack
+  Vec3 force = Vec3::Zero();             ///< lift + drag + thrust + gravity [N], world
+  Vec3 torque = Vec3::Zero();            ///< control + restoring torque [N m], world
+  AeroForces aero;                       ///< the four forces and alpha, airspeed, thrust factor
+  AttitudeTarget target;                 ///< F', commanded attitude, bank, angle of attack
   Vec3 restoring_torque = Vec3::Zero();  ///< the dynamic-stability part of `torque` [N m]
 };
 

@@ -32,12 +32,12 @@ class WingProfile {
   /// once (1024 intervals), so the step does no iteration.
   double angleForLift(double lift_coefficient) const;
 
-  double liftSlope() const { return slope_; }              ///< a [1/rad]
-  double zeroAngleLift() const { return lift_at_zero_; }   ///< C_L0 of the attached line
-  double maxLiftAngle() const { return max_angle_; }       ///< angle of C_L,max [rad]
-  double maxLift() const { return max_lift_; }             ///< C_L,max
-  double minLiftAngle() const { return min_angle_; }       ///< angle of C_L,min [rad]
-  double minLift() const { return min_lift_; }             ///< C_L,min (negative stall)
+  double liftSlope() const { return slope_; }             ///< a [1/rad]
+  double zeroAngleLift() const { return lift_at_zero_; }  ///< C_L0 of the attached line
+  double maxLiftAngle() const { return max_angle_; }      ///< angle of C_L,max [rad]
+  double maxLift() const { return max_lift_; }            ///< C_L,max
+  double minLiftAngle() const { return min_angle_; }      ///< angle of C_L,min [rad]
+  double minLift() const { return min_lift_; }            ///< C_L,min (negative stall)
 
  private:
   double stallBlend(double alpha) const;  // sigma(alpha) in [0, 1]

@@ -20,17 +20,52 @@
 
 namespace flock2 {
 
+/// [simulation] model: which flocking model flies the birds.
+enum class SceneModel {
+  kFlock2,    ///< "flock2": the paper's orientation-based model
+  kReynolds,  ///< "reynolds": the force-based baseline (section 3.1)
+};
+/// [simulation] steering of the Flock2 model.
+enum class SceneSteering {
+  kTorque,     ///< "torque": this project's model, forces and a torque (the default)
+  kKinematic,  ///< "kinematic": the velocity is rotated directly, as in the author's program
+};
+/// [[flock]] shape of a spawn region.
+enum class SpawnShape {
+  kBall,  ///< "ball": uniform in a sphere
+  kBox,   ///< "box": uniform in a box
+};
+/// [[obstacle]] shape.
+enum class ObstacleKind { kBox, kSphere, kCylinder, kCapsule, kMesh };
+/// [render] look of the birds.
+enum class RenderLook {
+  kMesh,  ///< "mesh": the starling mesh, lit
+  kDart,  ///< "dart": the paper's Fig. 7 darts
+};
+/// [render] colour of the birds.
+enum class RenderColour {
+  kPlain,         ///< "plain"
+  kBoundary,      ///< "boundary": birds the boundary term acts on, in the paper's orange
+  kAcceleration,  ///< "acceleration": |angular acceleration| on a colour ramp, with a legend
+  kReacting,      ///< "reacting": birds reacting to a predator
+};
+/// [render] camera.
+enum class CameraMode {
+  kFixed,   ///< "fixed": position, target
+  kOrbit,   ///< "orbit": around the flock centroid
+  kFollow,  ///< "follow": behind the flock centroid, along the flock's mean velocity
+};
+
 /// [simulation]: time stepping and the random seed.
 struct SimulationSettings {
-  double dt = 0.005;             ///< substep [s], Appendix A (5 ms)
-  double duration = 60.0;        ///< simulated time [s]
-  double settle_time = 5.0;      ///< time before measurements count [s], Appendix A
-  std::uint64_t seed = 1;        ///< random seed of the spawns
-  std::string model = "flock2";  ///< "flock2" or "reynolds" (the baseline)
-  /// Flock2 only: "torque" (this project's model, the default) or "kinematic" (the comparison
-  /// mode: the velocity is rotated directly, as in the author's program). See docs/design.md,
-  /// "The Reynolds baseline" and "Reading the paper's perception equations".
-  std::string steering = "torque";
+  double dt = 0.005;         ///< substep [s], Appendix A (5 ms)
+  double duration = 60.0;    ///< simulated time [s]
+  double settle_time = 5.0;  ///< time before measurements count [s], Appendix A
+  std::uint64_t seed = 1;    ///< random seed of the spawns
+  SceneModel model = SceneModel::kFlock2;
+  /// Flock2 only. See docs/design.md, "The Reynolds baseline" and "Reading the paper's
+  /// perception equations".
+  SceneSteering steering = SceneSteering::kTorque;
 };
 
 /// [world]: bounds, wrap-around, air and ground.
@@ -41,12 +76,14 @@ struct WorldSettings {
   Vec3 wind = Vec3::Zero();       ///< uniform wind [m/s]
   bool ground = true;             ///< a finite static ground box under the bounds
   double ground_height = 0.0;     ///< [m], world y of the ground surface
+  double air_density = 1.225;     ///< rho [kg/m^3], Appendix A; for birds and predators
+  double gravity = 9.8;           ///< g [m/s^2], Appendix A, along -y
 };
 
 /// One [[flock]] entry: where a group of birds starts and how it flies off.
 struct FlockSpawn {
-  std::int64_t count = 1000;    ///< birds
-  std::string shape = "ball";   ///< "ball" (uniform in a sphere) or "box" (uniform in a box)
+  std::int64_t count = 1000;  ///< birds
+  SpawnShape shape = SpawnShape::kBall;
   Vec3 center{0.0, 75.0, 0.0};  ///< [m]
   double radius = 30.0;         ///< ball radius [m]
   Vec3 size{60.0, 30.0, 60.0};  ///< box edge lengths [m]
@@ -58,7 +95,7 @@ struct FlockSpawn {
 /// One [[obstacle]] entry: a static primitive or mesh. Primitives are centred on `position`;
 /// cylinders and capsules stand along y before `rotation`.
 struct ObstacleSpec {
-  std::string shape = "box";  ///< "box", "sphere", "cylinder", "capsule" or "mesh"
+  ObstacleKind shape = ObstacleKind::kBox;
   /// Mesh file (any format assimp reads). Relative paths are taken from the scene file's folder
   /// and stored absolute, so a resolved scene runs from anywhere.
   std::string mesh;
@@ -85,19 +122,15 @@ struct RenderSettings {
   std::int64_t height = 720;  ///< [pixels]
   double fps = 25.0;          ///< frames per simulated second
   std::int64_t samples = 4;   ///< multisampling per pixel (0 = off)
-  std::string look = "mesh";  ///< "mesh" (the starling mesh) or "dart" (the paper's Fig. 7)
-  /// "plain", "boundary" (boundary-term birds in the paper's orange), "acceleration" (|angular
-  /// acceleration| as a colour ramp with a legend) or "reacting" (birds reacting to a predator).
-  std::string colour = "plain";
+  RenderLook look = RenderLook::kMesh;
+  RenderColour colour = RenderColour::kPlain;
   double acceleration_max = 50.0;  ///< top of the acceleration ramp [rad/s^2]
   double bird_scale = 3.0;         ///< birds drawn this many times life size, to show at distance
   /// Bird and predator meshes; relative paths from the scene file's folder, stored absolute.
   /// Defaults: this project's meshes/starling.obj and meshes/falcon.obj.
   std::string bird_mesh;
   std::string predator_mesh;
-  /// "fixed" (position, target), "orbit" (around the flock centroid) or "follow" (behind the
-  /// flock centroid, along the flock's mean velocity).
-  std::string camera = "orbit";
+  CameraMode camera = CameraMode::kOrbit;
   Vec3 position{0.0, 60.0, -180.0};  ///< fixed camera eye [m]
   Vec3 target{0.0, 50.0, 0.0};       ///< fixed camera target [m]
   double fov = 50.0;                 ///< vertical field of view [deg]
@@ -137,24 +170,14 @@ struct Scene {
   std::vector<std::string> warnings;
   SimulationSettings simulation;
   WorldSettings world;
-  FlightParams flight;            ///< stall_angle unused here: see stall_angle_deg
+  /// stall_angle unused here (see stall_angle_deg); air_density and gravity are [world]'s.
+  FlightParams flight;
   double stall_angle_deg = 15.0;  ///< [flight] stall_angle [deg]
   SocialParams social;
-  ReynoldsParams reynolds;         ///< [reynolds], used when model = "reynolds"
-  std::int64_t neighbours = 7;     ///< [social] neighbors, N_topo, Appendix A
-  double field_of_view_deg = 290;  ///< [social] fov, full cone [deg], Appendix A
-  double radius = 10.0;            ///< [social] radius R [m], section 3
-  /// [social] targets: "integrating" (the author's program, the default) or "literal" (paper
-  /// eqs. 17-19 as written); converted by socialParams().
-  std::string targets = "integrating";
-  /// [social] boundary_centroid: "flock" (the paper's C), "neighbours" (the centroid of the k
-  /// nearest) or "visible" (of the birds within R); converted by socialParams().
-  std::string boundary_centroid = "flock";
-  /// [social] boundary_weight: "count" (the paper's n_i < B) or "centrality" (k_bound C^2);
-  /// converted by socialParams().
-  std::string boundary_weight = "count";
-  /// [social] bearing_frame: "body" or "motion"; converted by socialParams().
-  std::string bearing_frame = "body";
+  ReynoldsParams reynolds;              ///< [reynolds], used when model = "reynolds"
+  std::int64_t neighbours = 7;          ///< [social] neighbors, N_topo, Appendix A
+  double field_of_view_deg = 290;       ///< [social] fov, full cone [deg], Appendix A
+  double radius = 10.0;                 ///< [social] radius R [m], section 3
   double max_heading_error_deg = 90.0;  ///< [social] max_heading_error [deg] (integrating)
   double pitch_target_min_deg = -40.0;  ///< [social] pitch_target_min [deg] (integrating)
   double pitch_target_max_deg = 20.0;   ///< [social] pitch_target_max [deg] (integrating)
@@ -184,7 +207,7 @@ struct Scene {
   ObstacleAvoidanceParams avoidanceParams() const;
   PredatorEscapeParams escapeParams() const;
   NeighbourParams neighbourParams() const;
-  /// The social parameters with the target reading and its angles converted (degrees -> radians).
+  /// The social parameters with the integrator's angles converted (degrees -> radians).
   SocialParams socialParams() const;
   PeriodicBox periodicBox() const;
   AltitudeLimits altitudeLimits() const;
