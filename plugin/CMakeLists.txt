@@ -41,6 +41,16 @@ add_library(flock2
   src/io/csv_writer.cpp
   src/io/csv_reader.cpp
   src/run/scene_run.cpp
+  src/run/outputs/run_outputs.cpp
+  src/run/outputs/series_output.cpp
+  src/run/outputs/predator_output.cpp
+  src/run/outputs/trajectory_output.cpp
+  src/run/outputs/observables_output.cpp
+  src/run/outputs/energy_output.cpp
+  src/run/outputs/spectrum_output.cpp
+  src/run/outputs/frames_output.cpp
+  src/run/outputs/final_state_output.cpp
+  src/run/outputs/summary_output.cpp
   src/bullet/broadphase_neighbours.cpp
   src/bullet/tick_hook.cpp
   src/bullet/flock.cpp

@@ -1,0 +1,21 @@
+#pragma once
+// The outputs of a run, one per file of this folder; makeRunOutputs() (run_outputs.cpp)
+// registers them.
+
+#include <memory>
+
+#include "../run_output.hpp"
+
+namespace flock2 {
+
+std::unique_ptr<RunOutput> makeSeriesOutput(const RunContext& run);       // series.csv
+std::unique_ptr<RunOutput> makePredatorOutput(const RunContext& run);     // predators, catches
+std::unique_ptr<RunOutput> makeTrajectoryOutput(const RunContext& run);   // trajectory.csv
+std::unique_ptr<RunOutput> makeObservablesOutput(const RunContext& run);  // observables.csv
+std::unique_ptr<RunOutput> makeEnergyOutput(const RunContext& run);       // energy*.csv
+std::unique_ptr<RunOutput> makeSpectrumOutput(const RunContext& run);     // spectrum, events
+std::unique_ptr<RunOutput> makeFramesOutput(const RunContext& run);       // frames/, still.png
+std::unique_ptr<RunOutput> makeFinalStateOutput(const RunContext& run);   // final_state.csv
+std::unique_ptr<RunOutput> makeSummaryOutput(const RunContext& run);      // summary.csv
+
+}  // namespace flock2

@@ -1,0 +1,81 @@
+#pragma once
+// One output of a run (a CSV file, frames, a summary) and what it may see of the run. runScene
+// builds the outputs a scene asks for, in a fixed order, and drives them:
+//   afterStep(run, 0)        once, at the spawn (t = 0), before any step is flown;
+//   afterStep(run, step)     after every world step, in step order;
+//   flush()                  when the run stops on a non-finite value, before the error;
+//   finish(run)              once at the end, also after an interrupt (run.result->interrupted).
+// An output writes only its own files and its own fields of RunResult; it reads the world
+// through RunContext and does not step, move or change anything in it.
+
+#include <btBulletDynamicsCommon.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "flock2/run/scene_run.hpp"
+#include "flock2/scene/scene_world.hpp"
+#include "flock2/world/contact_counter.hpp"
+
+namespace flock2 {
+
+/// What every output reads: the scene and options, the world and its flock, and the birds'
+/// state read once per step on first use.
+class RunContext {
+ public:
+  RunContext(const Scene& scene, const RunOptions& options, btDiscreteDynamicsWorld& world,
+             SceneInstance& instance, const ContactCounter* contacts, RunResult& result,
+             std::chrono::steady_clock::time_point start)
+      : scene(scene),
+        options(options),
+        world(world),
+        instance(instance),
+        flock(instance.flock()),
+        contacts(contacts),
+        result(&result),
+        start(start),
+        dt(scene.simulation.dt),
+        settle_steps(std::lround(scene.simulation.settle_time / dt)) {}
+
+  /// Every bird's state after `step`, read from the flock the first time it is asked for.
+  const FlockSnapshot& state(long step) const {
+    if (state_step_ != step) flock.readState(state_), state_step_ = step;
+    return state_;
+  }
+
+  const Scene& scene;
+  const RunOptions& options;
+  btDiscreteDynamicsWorld& world;
+  SceneInstance& instance;
+  const Flock& flock;
+  const ContactCounter* contacts;  ///< with obstacles: contacts counted up to this step
+  RunResult* result;               ///< outputs fill their own fields
+  const std::chrono::steady_clock::time_point start;  ///< when the run began (wall clock)
+  const double dt;                                    ///< [s]
+  const long settle_steps;                            ///< measurements count after this many steps
+
+ private:
+  mutable FlockSnapshot state_;
+  mutable long state_step_ = -1;
+};
+
+/// One output of a run (see the header comment for when each call is made).
+class RunOutput {
+ public:
+  virtual ~RunOutput() = default;
+  /// After the spawn (step 0) and after every step.
+  virtual void afterStep(const RunContext& run, long step) = 0;
+  /// Writes everything buffered, so each file ends at its last whole row.
+  virtual void flush() {}
+  /// The end of the run: the files written once, streams closed.
+  virtual void finish(const RunContext&) {}
+};
+
+/// The outputs `scene` asks for, in the order runScene drives them (each in its own file under
+/// src/run/outputs/).
+std::vector<std::unique_ptr<RunOutput>> makeRunOutputs(const RunContext& run);
+
+}  // namespace flock2
