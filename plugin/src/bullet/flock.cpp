@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -48,7 +48,7 @@ std::size_t Flock::addBird(const BirdSpawn& spawn) {
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setLinearVelocity(detail::toBullet(spawn.velocity));
   const std::size_t n = bodies_.size() + 1;
-  body->setUserPointer(this);                // the neighbour search's flock tag
+  body->setUserPointer(this);                   // the neighbour search's flock tag
   body->setUserIndex(static_cast<int>(n - 1));  // the bird's index in this flock
   world_.addRigidBody(body.get(), kBirdGroup, btBroadphaseProxy::AllFilter & ~kBirdGroup);
   bodies_.push_back(std::move(body));
@@ -92,7 +92,9 @@ void Flock::readState(FlockSnapshot& out) const {
   }
 }
 
-void Flock::onSubstep(void* self, float dt) { static_cast<Flock*>(self)->substep(double(dt)); }
+void Flock::onSubstep(void* self, float dt) {
+  static_cast<Flock*>(self)->substep(double(dt));
+}
 
 namespace {
 
@@ -106,23 +108,40 @@ void lap(std::chrono::steady_clock::time_point& start, double& total) {
 }  // namespace
 
 void Flock::substep(double dt) {
-  const std::int64_t n = std::int64_t(bodies_.size());
   auto clock = std::chrono::steady_clock::now();
-  // wrap: birds that left through a wrapped face re-enter through the opposite one.
-  if (box_.wraps()) {
-    for (std::int64_t i = 0; i < n; ++i) {
-      btRigidBody& b = *bodies_[i];
-      const Vec3 p = detail::toEigen(b.getCenterOfMassPosition());
-      const Vec3 w = box_.wrapped(p);
-      if (w == p) continue;
-      btTransform t = b.getCenterOfMassTransform();
-      t.setOrigin(detail::toBullet(w));
-      b.setCenterOfMassTransform(t);
-      world_.updateSingleAabb(&b);
-    }
-  }
+  wrapIntoBox();
   lap(clock, times_.wrap);
-  // gather: Bullet bodies -> snapshot.
+  gather();
+  lap(clock, times_.gather);
+  if (search_) search_->search(snapshot_, proxies_, dt, neighbourhood_, threads_);
+  lap(clock, times_.neighbours);
+  perceive(dt);
+  lap(clock, times_.perceive);
+  flyAndApply(dt);
+  recordFault();
+  lap(clock, times_.fly);
+  ++substeps_;
+  time_ += dt;
+}
+
+// Birds that left through a wrapped face re-enter through the opposite one.
+void Flock::wrapIntoBox() {
+  if (!box_.wraps()) return;
+  for (const auto& body : bodies_) {
+    btRigidBody& b = *body;
+    const Vec3 p = detail::toEigen(b.getCenterOfMassPosition());
+    const Vec3 w = box_.wrapped(p);
+    if (w == p) continue;
+    btTransform t = b.getCenterOfMassTransform();
+    t.setOrigin(detail::toBullet(w));
+    b.setCenterOfMassTransform(t);
+    world_.updateSingleAabb(&b);
+  }
+}
+
+// Bullet bodies -> snapshot (and each body's broadphase proxy, for the neighbour search).
+void Flock::gather() {
+  const std::int64_t n = std::int64_t(bodies_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const btRigidBody& b = *bodies_[i];
@@ -132,11 +151,10 @@ void Flock::substep(double dt) {
     snapshot_.angular_velocity[i] = detail::toEigen(b.getAngularVelocity());
     proxies_[i] = b.getBroadphaseHandle();
   }
-  lap(clock, times_.gather);
-  // neighbours: broadphase queries.
-  if (search_) search_->search(snapshot_, proxies_, dt, neighbourhood_, threads_);
-  lap(clock, times_.neighbours);
-  // perceive: turn demands (or social forces) for this substep.
+}
+
+// This substep's turn demands (or, for the Reynolds baseline, social forces).
+void Flock::perceive(double dt) {
   const SubstepView view{snapshot_, search_ ? &neighbourhood_ : nullptr, time_, dt, threads_};
   if (steering_ == Steering::kForces) {
     if (force_source_) {
@@ -149,10 +167,13 @@ void Flock::substep(double dt) {
   } else {
     std::fill(demands_.begin(), demands_.end(), TurnDemand{});
   }
-  lap(clock, times_.perceive);
-  // fly and apply.
+}
+
+// Each bird's force and torque from its flight model (flight/flight_step.hpp), applied to its
+// body unless something in it is not finite.
+void Flock::flyAndApply(double dt) {
+  const std::int64_t n = std::int64_t(bodies_.size());
   const bool first = substeps_ == 0;
-  const FlightParams& p = model_.params();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     BirdTelemetry& t = telemetry_[i];
@@ -163,49 +184,32 @@ void Flock::substep(double dt) {
         first ? Vec3::Zero()
               : Vec3((snapshot_.angular_velocity[i] - previous_angular_velocity_[i]) / dt);
     previous_angular_velocity_[i] = snapshot_.angular_velocity[i];
-    if (steering_ == Steering::kForces) {
-      // Social force, a force holding the speed band, and a torque along the velocity.
-      t.social_force = social_forces_[i];
-      const Vec3 next = state.velocity + social_forces_[i] * (dt / p.mass);
-      const double speed = next.norm();
-      const double target = std::clamp(speed, force_min_speed_, p.max_speed);
-      const Vec3 dir = speed > 1e-9 ? Vec3(next / speed) : BodyFrame::of(state.orientation).forward;
-      t.speed_force = (target * dir - next) * (p.mass / dt);
-      t.flight = FlightOutput{};
-      t.flight.force = t.social_force + t.speed_force;
-      AttitudeTarget target_attitude;
-      target_attitude.orientation = levelOrientationOr(dir, state.orientation);
-      target_attitude.angular_velocity =
-          state.velocity.norm() > 1e-6
-              ? Vec3(dir.cross(t.flight.force / p.mass) / state.velocity.norm())
-              : Vec3::Zero();
-      const Mat3 inertia = worldInertia(model_, state.orientation);
-      t.flight.target = target_attitude;
-      t.flight.torque = controlTorque(model_, state, target_attitude, inertia, dir, 0.0);
-      t.velocity = state.velocity;
-    } else {
-      if (steering_ == Steering::kKinematic) {
-        // Rotate the velocity by the demand (eqs. 17-19 applied to the direction of motion),
-        // then fly straight and level along it.
-        const BodyFrame frame = BodyFrame::of(state.orientation);
-        const Vec3 v = demandRotation(frame, demands_[i], dt, p.reaction_time) * state.velocity;
-        state.velocity = v;
-        b.setLinearVelocity(detail::toBullet(v));
-        t.flight = fly(model_, state, TurnDemand{}, wind_, dt);
-      } else {
-        t.flight = fly(model_, state, demands_[i], wind_, dt);
+    switch (steering_) {
+      case Steering::kForces: {
+        t.social_force = social_forces_[i];
+        const ForceFlight f = flyByForce(model_, state, social_forces_[i], force_min_speed_, dt);
+        t.flight = f.flight;
+        t.speed_force = f.speed_force;
+        break;
       }
-      t.velocity = state.velocity;
+      case Steering::kKinematic:
+        state.velocity = kinematicVelocity(model_, state, demands_[i], dt);
+        b.setLinearVelocity(detail::toBullet(state.velocity));
+        t.flight = fly(model_, state, TurnDemand{}, wind_, dt);
+        break;
+      case Steering::kTorque:
+        t.flight = fly(model_, state, demands_[i], wind_, dt);
+        break;
     }
+    t.velocity = state.velocity;
     // Non-finite guard: state first, then what the flock computed.
-    const std::uint8_t bad =
-        !snapshot_.position[i].allFinite()                                       ? 1
-        : !snapshot_.velocity[i].allFinite()                                     ? 2
-        : !snapshot_.orientation[i].coeffs().allFinite()                         ? 3
-        : !snapshot_.angular_velocity[i].allFinite()                             ? 4
-        : !t.flight.force.allFinite()                                            ? 5
-        : !t.flight.torque.allFinite()                                           ? 6
-                                                                                 : 0;
+    const std::uint8_t bad = !snapshot_.position[i].allFinite()               ? 1
+                             : !snapshot_.velocity[i].allFinite()             ? 2
+                             : !snapshot_.orientation[i].coeffs().allFinite() ? 3
+                             : !snapshot_.angular_velocity[i].allFinite()     ? 4
+                             : !t.flight.force.allFinite()                    ? 5
+                             : !t.flight.torque.allFinite()                   ? 6
+                                                                              : 0;
     bad_[i] = bad;
     b.clearForces();
     if (bad == 0) {
@@ -213,18 +217,18 @@ void Flock::substep(double dt) {
       b.applyTorque(detail::toBullet(t.flight.torque));
     }
   }
-  if (!fault_.set) {
-    static const char* kQuantity[] = {"", "position", "velocity", "orientation",
-                                      "angular velocity", "force", "torque"};
-    for (std::int64_t i = 0; i < n; ++i) {
-      if (bad_[i] == 0) continue;
-      fault_ = {true, std::size_t(i), substeps_, time_, kQuantity[bad_[i]]};
-      break;
-    }
+}
+
+// The first non-finite bird of this substep, if none was met before.
+void Flock::recordFault() {
+  if (fault_.set) return;
+  static const char* kQuantity[] = {
+      "", "position", "velocity", "orientation", "angular velocity", "force", "torque"};
+  for (std::size_t i = 0; i < bad_.size(); ++i) {
+    if (bad_[i] == 0) continue;
+    fault_ = {true, i, substeps_, time_, kQuantity[bad_[i]]};
+    return;
   }
-  lap(clock, times_.fly);
-  ++substeps_;
-  time_ += dt;
 }
 
 }  // namespace flock2

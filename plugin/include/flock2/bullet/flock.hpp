@@ -173,7 +173,13 @@ class Flock {
 
  private:
   static void onSubstep(void* self, float dt);
+  /// One substep: the stages below in order (the contract above), each timed in StageTimes.
   void substep(double dt);
+  void wrapIntoBox();
+  void gather();
+  void perceive(double dt);
+  void flyAndApply(double dt);
+  void recordFault();
 
   btDiscreteDynamicsWorld& world_;
   FlightModel model_;
