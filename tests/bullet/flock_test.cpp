@@ -1,4 +1,5 @@
 // The flight model flown in Bullet: analytic checks of the physics.
+#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/bullet/flock.hpp"
 
 #include <gtest/gtest.h>

@@ -35,6 +35,7 @@ struct Fixture {
   // Bird 0's demand with the current params.
   TurnDemand demandOfBird0() {
     Flock2Perception perception(params, box, AltitudeLimits{});
+    perception.resize(snapshot.size());
     std::vector<TurnDemand> demands(snapshot.size());
     perception.computeDemands({snapshot, &neighbours, 0.0, 0.005, 1}, demands);
     return demands[0];
@@ -219,6 +220,7 @@ TEST(Flock2Perception, UnderTheIntegratingReadingAChainTermIsAnIncrementOfTheTar
   Flock2Perception literal(f.params, f.box, AltitudeLimits{});
   DemandChain literal_chain(&literal);
   literal_chain.add(&turn);
+  literal_chain.resize(1);
   for (int k = 0; k < 3; ++k) {
     literal_chain.computeDemands(view, demands);
     EXPECT_DOUBLE_EQ(demands[0].yaw, 0.1);
@@ -229,6 +231,7 @@ TEST(Flock2Perception, UnderTheIntegratingReadingAChainTermIsAnIncrementOfTheTar
   Flock2Perception integrating(f.params, f.box, AltitudeLimits{});
   DemandChain chain(&integrating);
   chain.add(&turn);
+  chain.resize(1);
   for (int k = 1; k <= 3; ++k) {
     chain.computeDemands(view, demands);
     EXPECT_NEAR(demands[0].yaw, 0.1 * k, 1e-12) << "substep " << k;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/bullet/flock.hpp"
 
 namespace flock2::cli {

@@ -33,7 +33,7 @@ constexpr double kCellEdge = 0.5;
 struct BlockQuery final : btBroadphaseAabbCallback {
   const std::vector<std::int32_t>* bird_of_id = nullptr;           // unique id -> bird, or -1
   const std::vector<const btBroadphaseProxy*>* proxies = nullptr;  // bird -> its proxy
-  btVector3 lo, hi;  // prefilter box on the proxy's AABB centre [m]
+  btVector3 lo, hi;                      // prefilter box on the proxy's AABB centre [m]
   std::int8_t shift_x = 0, shift_z = 0;  // which periodic image this query is (-1, 0, +1)
   std::vector<BroadphaseNeighbourSearch::Candidate>* out = nullptr;
 
@@ -124,9 +124,8 @@ void BroadphaseNeighbourSearch::updateMembers(std::span<const btBroadphaseProxy*
   }
 }
 
-void BroadphaseNeighbourSearch::gatherBlock(const FlockSnapshot& s, const Vec3& lo,
-                                            const Vec3& hi, double slack,
-                                            Scratch& scratch) const {
+void BroadphaseNeighbourSearch::gatherBlock(const FlockSnapshot& s, const Vec3& lo, const Vec3& hi,
+                                            double slack, Scratch& scratch) const {
   // One query around the block's birds grown by R and, where it crosses a wrapped face, one per
   // periodic image.
   scratch.reported.clear();
@@ -168,8 +167,8 @@ void BroadphaseNeighbourSearch::gatherBlock(const FlockSnapshot& s, const Vec3& 
   scratch.cell_of.resize(n);
   for (std::size_t m = 0; m < n; ++m) {
     const Candidate& c = scratch.reported[m];
-    const Vec3 f = s.position[c.bird] - Vec3(c.shift_x * box_.lengthX(), 0,
-                                             c.shift_z * box_.lengthZ());
+    const Vec3 f =
+        s.position[c.bird] - Vec3(c.shift_x * box_.lengthX(), 0, c.shift_z * box_.lengthZ());
     const std::int32_t cell = cellIndex(scratch, f);
     scratch.cell_of[m] = cell;
     ++scratch.cell_start[std::size_t(cell) + 1];
@@ -269,8 +268,8 @@ int BroadphaseNeighbourSearch::scanBlock(const FlockSnapshot& s, std::int32_t i,
 }
 
 void BroadphaseNeighbourSearch::search(const FlockSnapshot& s,
-                                       std::span<const btBroadphaseProxy* const> proxies,
-                                       double dt, Neighbourhood& out, int threads) {
+                                       std::span<const btBroadphaseProxy* const> proxies, double dt,
+                                       Neighbourhood& out, int threads) {
   const std::int64_t n = std::int64_t(s.size());
   assert(proxies.size() == s.size());
   updateMembers(proxies);
@@ -290,7 +289,8 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s,
   std::sort(keys_.begin(), keys_.end());
   std::int64_t blocks = 0;
   for (std::int64_t k = 0; k < n; ++k) {
-    if (k == 0 || (keys_[k] >> 32) != (keys_[k - 1] >> 32)) block_start_[blocks++] = std::int32_t(k);
+    if (k == 0 || (keys_[k] >> 32) != (keys_[k - 1] >> 32))
+      block_start_[blocks++] = std::int32_t(k);
   }
   block_start_[blocks] = std::int32_t(n);
   if (int(scratch_.size()) < threads) scratch_.resize(threads);  // set-up

@@ -4,6 +4,12 @@
 
 namespace flock2 {
 
+void DemandChain::resize(std::size_t birds) {
+  birds_ = birds;
+  if (base_) base_->resize(birds);
+  for (TurnDemandTerm* term : terms_) term->resize(birds);
+}
+
 void DemandChain::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   if (base_) {
     base_->computeTerms(view, demands);

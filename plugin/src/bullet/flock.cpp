@@ -61,6 +61,8 @@ std::size_t Flock::addBird(const BirdSpawn& spawn) {
   proxies_.resize(n, nullptr);
   telemetry_.resize(n);
   if (search_) neighbourhood_.resize(n);
+  if (source_) source_->resize(n);
+  if (force_source_) force_source_->resize(n);
   return n - 1;
 }
 

@@ -15,7 +15,7 @@ namespace {
 // member formed inside a derived class has type `btInternalTickCallback btDynamicsWorld::*`
 // and may then be applied to any world, which reads the callback without casting the world.
 struct PreTickAccess : btDynamicsWorld {
-  static constexpr btInternalTickCallback btDynamicsWorld::* kPreTick =
+  static constexpr btInternalTickCallback btDynamicsWorld::*kPreTick =
       &PreTickAccess::m_internalPreTickCallback;
 };
 

@@ -1,5 +1,6 @@
 #include "flock2/bullet/turn_demand_source.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -14,9 +15,13 @@ double HeadingHold::target(std::size_t bird) const {
   return bird < targets_.size() ? targets_[bird] : std::numeric_limits<double>::quiet_NaN();
 }
 
+void HeadingHold::resize(std::size_t birds) {
+  if (targets_.size() < birds) targets_.resize(birds, std::numeric_limits<double>::quiet_NaN());
+}
+
 void HeadingHold::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   const FlockSnapshot& s = view.snapshot;
-  if (targets_.size() < s.size()) targets_.resize(s.size(), std::numeric_limits<double>::quiet_NaN());
+  assert(targets_.size() >= s.size() && "HeadingHold::resize() was not called for every bird");
   for (std::size_t i = 0; i < s.size(); ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
     const double speed = s.velocity[i].norm();

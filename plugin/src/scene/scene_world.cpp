@@ -1,3 +1,4 @@
+#include "flock2/bullet/demand_chain.hpp"
 #include "flock2/scene/scene_world.hpp"
 
 #include <btBulletDynamicsCommon.h>

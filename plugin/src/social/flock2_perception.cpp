@@ -39,16 +39,25 @@ Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
   return c;
 }
 
+void Flock2Perception::resize(std::size_t birds) {
+  boundary_active_.resize(birds, 0);
+  if (params_.targets == TargetReading::kIntegrating) targets_.resize(birds, TargetState{});
+}
+
 void Flock2Perception::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   computeTerms(view, demands);
   mapTerms(view, demands);
 }
 
 void Flock2Perception::mapTerms(const SubstepView& view, std::span<TurnDemand> terms) {
-  if (params_.targets != TargetReading::kIntegrating) return;
   const FlockSnapshot& s = view.snapshot;
   const std::int64_t n = std::int64_t(s.size());
-  if (targets_.size() != s.size()) targets_.assign(s.size(), TargetState{});  // set-up
+  // Eq. 15's wrap, once, after every term (the social ones and any a DemandChain added).
+  if (params_.targets != TargetReading::kIntegrating) {
+    for (std::int64_t i = 0; i < n; ++i) terms[i] = onSphere(terms[i]);
+    return;
+  }
+  assert(targets_.size() == s.size() && "Flock2Perception::resize() was not called");
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
@@ -64,7 +73,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   const FlockSnapshot& s = view.snapshot;
   const Neighbourhood& nb = *view.neighbours;
   const std::int64_t n = std::int64_t(s.size());
-  if (boundary_active_.size() != s.size()) boundary_active_.assign(s.size(), 0);  // set-up
+  assert(boundary_active_.size() == s.size() && "Flock2Perception::resize() was not called");
   centroid_ = flockCentroid(s.position, box_);
   const SocialParams& p = params_;
   // The unit vectors to the neighbours cost a square root each; only the centrality weight uses
@@ -125,7 +134,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
     add(boundaryTermAt(q, to_centre, weight));
     add(altitudeTerm(frame, motion, pos.y() - limits_.ground, limits_.ceiling - pos.y(),
                      p.ground_band, p.ground_strength, p.ceiling_band, p.ceiling_strength));
-    demands[i] = onSphere(sum);
+    demands[i] = sum;  // wrapped onto the sphere in mapTerms(), after any chained terms
   }
 }
 

@@ -1,6 +1,7 @@
 #include "flock2/world/hunter.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -100,10 +101,14 @@ TurnDemand steer(const BodyFrame& frame, const Vec3& motion, const Vec3& desired
 
 }  // namespace
 
+void Hunter::resize(std::size_t predators) {
+  predators_.resize(predators);
+}
+
 void Hunter::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   const FlockSnapshot& s = view.snapshot;
   const FlockSnapshot& prey = prey_.snapshot();
-  if (predators_.size() != s.size()) predators_.resize(s.size());  // set-up
+  assert(predators_.size() == s.size() && "Hunter::resize() was not called");
   const HuntParams& hp = params_;
   const double t = view.time;
   bool centroid_ready = false;

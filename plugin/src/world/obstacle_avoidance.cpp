@@ -1,5 +1,6 @@
 #include "flock2/world/obstacle_avoidance.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -17,10 +18,14 @@ ObstacleAvoidance::ObstacleAvoidance(const ObstacleField& field, const ObstacleA
   }
 }
 
+void ObstacleAvoidance::resize(std::size_t birds) {
+  sight_.resize(birds, params_.look_ahead);
+}
+
 void ObstacleAvoidance::addDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   const FlockSnapshot& s = view.snapshot;
   const std::int64_t n = std::int64_t(s.size());
-  if (sight_.size() != s.size()) sight_.assign(s.size(), params_.look_ahead);  // set-up
+  assert(sight_.size() == s.size() && "ObstacleAvoidance::resize() was not called");
   const double L = params_.look_ahead;
   const double ca = std::cos(params_.ray_angle), sa = std::sin(params_.ray_angle);
 

@@ -1,6 +1,7 @@
 #include "flock2/world/predator_escape.hpp"
 
 #include <btBulletCollisionCommon.h>
+#include <cassert>
 
 #include <cmath>
 #include <numbers>
@@ -28,10 +29,14 @@ void PredatorEscape::addThreat(const btCollisionObject& body) {
   positions_.reserve(threats_.size() + (predators_ ? predators_->size() : 0));
 }
 
+void PredatorEscape::resize(std::size_t birds) {
+  reacting_.resize(birds, 0);
+}
+
 void PredatorEscape::addDemands(const SubstepView& view, std::span<TurnDemand> demands) {
   const FlockSnapshot& s = view.snapshot;
   const std::int64_t n = std::int64_t(s.size());
-  if (reacting_.size() != s.size()) reacting_.assign(s.size(), 0);  // set-up
+  assert(reacting_.size() == s.size() && "PredatorEscape::resize() was not called");
   // Every predator's position this substep (capacity reserved at set-up, unless predators were
   // added to their flock later).
   positions_.clear();

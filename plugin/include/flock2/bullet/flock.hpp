@@ -9,9 +9,9 @@
 
 #include "flock2/bullet/broadphase_neighbours.hpp"
 #include "flock2/bullet/flock_snapshot.hpp"
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/flight/flight_model.hpp"
 #include "flock2/flight/flight_step.hpp"
+#include "flock2/social/perception_interfaces.hpp"
 
 class btDiscreteDynamicsWorld;
 class btRigidBody;
@@ -138,12 +138,18 @@ class Flock {
 
   /// Sets where turn demands come from (not owned; must outlive its use). Null means no demand:
   /// every bird flies level and straight.
-  void setDemandSource(TurnDemandSource* source) { source_ = source; }
+  void setDemandSource(TurnDemandSource* source) {
+    source_ = source;
+    if (source_) source_->resize(bodies_.size());
+  }
   /// Chooses how birds are moved (set-up only). kForces needs a SocialForceSource.
   void setSteering(Steering steering) { steering_ = steering; }
   Steering steering() const { return steering_; }
   /// The social-force model for Steering::kForces (not owned).
-  void setForceSource(SocialForceSource* source) { force_source_ = source; }
+  void setForceSource(SocialForceSource* source) {
+    force_source_ = source;
+    if (force_source_) force_source_->resize(bodies_.size());
+  }
   /// Lowest speed of Steering::kForces [m/s] (the paper's Reynolds runs: 10 m/s, section 3.1).
   void setForceMinSpeed(double speed) { force_min_speed_ = speed; }
   /// Turns on the broadphase neighbour search of every substep (its results reach the demand

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
+#include "flock2/social/perception_interfaces.hpp"
 #include "flock2/social/social_params.hpp"
 
 namespace flock2 {
@@ -30,10 +30,13 @@ class Flock2Perception final : public TurnDemandSource {
   Flock2Perception(const SocialParams& params, const PeriodicBox& box,
                    const AltitudeLimits& limits);
 
+  void resize(std::size_t birds) override;
   void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
-  /// The summed terms T of every bird (on the sphere: yaw wrapped, pitch held to +-90 degrees).
+  /// The summed terms T of every bird, not yet wrapped (mapTerms() wraps them, after any terms
+  /// a DemandChain adds).
   void computeTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
-  /// Literal reading: T is the demand. Integrating: T (with any terms a DemandChain added) is
+  /// T (with any terms a DemandChain added) on the sphere (eq. 15: yaw wrapped into (-pi, pi],
+  /// pitch held to +-90 degrees), once. Literal reading: that is the demand. Integrating: it is
   /// this substep's increment of the bird's targets, and the demand is the targets' offset.
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
 

@@ -4,9 +4,9 @@
 
 #include <span>
 
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
 #include "flock2/social/flock2_perception.hpp"
+#include "flock2/social/perception_interfaces.hpp"
 
 namespace flock2 {
 

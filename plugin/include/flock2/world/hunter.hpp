@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/flight/flight_params.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
+#include "flock2/social/perception_interfaces.hpp"
 
 namespace flock2 {
 
@@ -81,6 +81,7 @@ class Hunter final : public TurnDemandSource {
   /// parameters.
   Hunter(const Flock& prey, const HuntParams& params, const PeriodicBox& box);
 
+  void resize(std::size_t predators) override;
   void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
 
   /// State of a predator (kCruise before the first substep).

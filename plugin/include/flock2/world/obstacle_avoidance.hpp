@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "flock2/bullet/demand_chain.hpp"
+#include "flock2/social/perception_interfaces.hpp"
 #include "flock2/world/obstacle_field.hpp"
 
 namespace flock2 {
@@ -34,6 +34,7 @@ class ObstacleAvoidance final : public TurnDemandTerm {
   /// strength < 0 or a ray angle outside [0, 90) degrees.
   ObstacleAvoidance(const ObstacleField& field, const ObstacleAvoidanceParams& params);
 
+  void resize(std::size_t birds) override;
   void addDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
 
   /// Distance of each bird's nearest hit in the last substep [m], or L when it saw nothing.

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "flock2/bullet/demand_chain.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
+#include "flock2/social/perception_interfaces.hpp"
 
 class btCollisionObject;
 
@@ -44,6 +44,7 @@ class PredatorEscape final : public TurnDemandTerm {
   /// while the term is used; it is only read). Set-up only.
   void addThreat(const btCollisionObject& body);
 
+  void resize(std::size_t birds) override;
   void addDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
 
   /// 1 for each bird that reacted to a predator in the last substep, else 0.
