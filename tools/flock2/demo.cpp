@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <numbers>
 
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/bullet/flock.hpp"
+#include "flock2/bullet/turn_demand_source.hpp"
 
 namespace flock2::cli {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
 
 // One scripted heading change: at `time` [s], bird `bird` is given `heading` [rad].
 struct ScriptedTurn {
@@ -34,7 +34,7 @@ int runDemo(const DemoOptions& o) {
   HeadingHold hold;
   flock.setDemandSource(&hold);
   for (int i = 0; i < 3; ++i) flock.addBird({Vec3(0.0, 50.0, 20.0 * i), Vec3(10.0, 0.0, 0.0)});
-  const double pi = std::numbers::pi;
+  const double pi = kPi;
   const ScriptedTurn script[] = {
       {2.0, 1, pi / 2},
       {6.0, 1, 0.0},

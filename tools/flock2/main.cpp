@@ -37,29 +37,30 @@ int main(int argc, char** argv) {
       ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
 
+  // The options flock2 run and flock2 render share, declared once.
+  auto addRunOptions = [](CLI::App* cmd, flock2::cli::RunCommandOptions& o) {
+    cmd->add_option("scene", o.scene, "Scene file (TOML)");
+    cmd->add_option("--set", o.sets,
+                    "Override a scene key, e.g. --set social.boundary=0 --set flock.0.count=500")
+        ->take_all();
+    cmd->add_option("--seed", o.seed, "Random seed (overrides [simulation] seed)")
+        ->check(flock2::cli::nonNegativeNumber());
+    cmd->add_option("--out", o.out, "Output folder (default out/<scene name>)");
+    cmd->add_option("--threads", o.threads,
+                    "Threads (default: all cores); outputs do not depend on it")
+        ->check(flock2::cli::threadCount());
+    cmd->add_flag("--quiet", o.quiet, "No progress line");
+    cmd->add_option("--dbvt-margin", o.dbvt_margin,
+                    "Bullet's gDbvtMargin [m]; results do not depend on it")
+        ->check(flock2::cli::nonNegativeNumber())
+        ->capture_default_str();
+  };
+
   flock2::cli::RunCommandOptions run;
   CLI::App* run_cmd = app.add_subcommand("run",
                                          "Run a scene headless and write its time series, "
                                          "final state and resolved scene");
-  run_cmd->add_option("scene", run.scene, "Scene file (TOML)");
-  run_cmd
-      ->add_option("--set", run.sets,
-                   "Override a scene key, e.g. --set social.boundary=0 --set flock.0.count=500")
-      ->take_all();
-  run_cmd->add_option("--seed", run.seed, "Random seed (overrides [simulation] seed)")
-      ->check(flock2::cli::nonNegativeNumber());
-  run_cmd->add_option("--out", run.out, "Output folder (default out/<scene name>)");
-  run_cmd
-      ->add_option("--threads", run.threads,
-                   "Threads (default: all cores); outputs do not "
-                   "depend on it")
-      ->check(flock2::cli::threadCount());
-  run_cmd->add_flag("--quiet", run.quiet, "No progress line");
-  run_cmd
-      ->add_option("--dbvt-margin", run.dbvt_margin,
-                   "Bullet's gDbvtMargin [m]; results do not depend on it")
-      ->check(flock2::cli::nonNegativeNumber())
-      ->capture_default_str();
+  addRunOptions(run_cmd, run);
 
   flock2::cli::BenchOptions bench;
   flock2::cli::RunCommandOptions render;
@@ -68,8 +69,7 @@ int main(int argc, char** argv) {
       "render",
       "Run a scene and render it off-screen (OSMesa): numbered PNG frames and an MP4 "
       "(with ffmpeg), or one still with --frame");
-  render_cmd->add_option("scene", render.scene, "Scene file (TOML)");
-  render_cmd->add_option("--out", render.out, "Output folder (default out/<scene name>)");
+  addRunOptions(render_cmd, render);
   render_cmd
       ->add_option("--fps", render.fps, "Frames per simulated second (default [render] fps, 25)")
       ->check(flock2::cli::positiveNumber());
@@ -84,13 +84,6 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--colour", render.colour,
                          "plain, boundary, acceleration or reacting (default [render] colour)");
   render_cmd->add_option("--look", render.look, "mesh or dart (default [render] look)");
-  render_cmd->add_option("--set", render.sets, "Override scene keys: key.path=value ...")
-      ->take_all();
-  render_cmd->add_option("--seed", render.seed, "Random seed (overrides [simulation] seed)")
-      ->check(flock2::cli::nonNegativeNumber());
-  render_cmd->add_option("--threads", render.threads, "Threads (default: all cores)")
-      ->check(flock2::cli::threadCount());
-  render_cmd->add_flag("--quiet", render.quiet, "No progress line");
 
   CLI::App* bench_cmd = app.add_subcommand("bench",
                                            "Time fixed scenes: ms per step by stage and "

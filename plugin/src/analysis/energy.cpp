@@ -29,7 +29,7 @@ double inducedTurnPower(const FlightParams& p, const Vec3& accel, const Vec3& ve
   auto perp = [&dir](const Vec3& v) { return Vec3(v - v.dot(dir) * dir); };
   const double lift_needed = p.mass * (perp(accel) - perp(g)).norm();
   const double lift_level = p.mass * perp(g).norm();
-  const double disc = p.air_density * s * std::numbers::pi * p.wing_span * p.wing_span;
+  const double disc = p.air_density * s * kPi * p.wing_span * p.wing_span;
   return 2.0 * (lift_needed * lift_needed - lift_level * lift_level) / disc;
 }
 

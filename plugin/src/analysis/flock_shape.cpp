@@ -12,7 +12,7 @@ double angleDeg(const Vec3& a, const Vec3& b) {
   const double na = a.norm(), nb = b.norm();
   if (na <= 0 || nb <= 0) return 0.0;
   // atan2 of |a x b| and a . b: accurate at 0 and 180 degrees too.
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
+  return degrees(std::atan2(a.cross(b).norm(), a.dot(b)));
 }
 
 double axisAngleDeg(const Vec3& direction, const Vec3& axis) {

@@ -79,7 +79,7 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
       k.activity[t * B + b] += signal[t * n + i] / k.birds[b];
       if (attitude) {
         k.bank[t * B + b] += bankAngleOf(BodyFrame::of(tracks.orientation[tracks.at(t, i)])) *
-                             180.0 / std::numbers::pi / k.birds[b];
+                             180.0 / kPi / k.birds[b];
       }
     }
   }

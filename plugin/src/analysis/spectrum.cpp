@@ -1,4 +1,5 @@
 #include "flock2/analysis/spectrum.hpp"
+#include "flock2/flight/body_state.hpp"
 
 #include <fftw3.h>
 #include <omp.h>
@@ -31,7 +32,7 @@ FlockSpectrum::FlockSpectrum(std::size_t birds, double sample_rate, const Spectr
   const int n = p.window;
   rings_.assign(birds * std::size_t(n), 0.0f);
   hann_.resize(std::size_t(n));
-  for (int k = 0; k < n; ++k) hann_[k] = 0.5 * (1 - std::cos(2 * std::numbers::pi * k / (n - 1)));
+  for (int k = 0; k < n; ++k) hann_[k] = 0.5 * (1 - std::cos(2 * kPi * k / (n - 1)));
   const int bins = n / 2 + 1;
   for (int t = 0; t < max_threads_; ++t) {
     in_.push_back(fftw_alloc_real(std::size_t(n)));
@@ -80,7 +81,8 @@ void FlockSpectrum::transform(int threads) {
       const float* ring = &rings_[b * n];
       for (std::size_t k = 0; k < n; ++k) in[k] = ring[(head_ + k) % n] * hann_[k];  // oldest first
       fftw_execute_dft_r2c(plan, in, out);
-      for (std::size_t f = 0; f < bins; ++f) sum[f] += out[f][0] * out[f][0] + out[f][1] * out[f][1];
+      for (std::size_t f = 0; f < bins; ++f)
+        sum[f] += out[f][0] * out[f][0] + out[f][1] * out[f][1];
     }
   }
   std::fill(total_.begin(), total_.end(), 0.0);
@@ -120,7 +122,8 @@ SpectralEvents findSpectralEvents(const std::vector<SpectrumFrame>& frames, doub
   for (std::size_t j = 0; j < n; ++j) mt += t[j], ms += s[j];
   mt /= double(n), ms /= double(n);
   double cov = 0, var = 0;
-  for (std::size_t j = 0; j < n; ++j) cov += (t[j] - mt) * (s[j] - ms), var += (t[j] - mt) * (t[j] - mt);
+  for (std::size_t j = 0; j < n; ++j)
+    cov += (t[j] - mt) * (s[j] - ms), var += (t[j] - mt) * (t[j] - mt);
   const double slope = var > 0 ? cov / var : 0.0, intercept = ms - slope * mt;
   result.slope = slope;
   result.intercept = intercept;

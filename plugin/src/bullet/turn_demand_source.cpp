@@ -24,8 +24,7 @@ void HeadingHold::computeDemands(const SubstepView& view, std::span<TurnDemand> 
   assert(targets_.size() >= s.size() && "HeadingHold::resize() was not called for every bird");
   for (std::size_t i = 0; i < s.size(); ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
-    const double speed = s.velocity[i].norm();
-    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    const Vec3 motion = motionDirection(s.velocity[i], frame);
     if (std::isnan(targets_[i])) targets_[i] = headingOf(motion);
     // A right turn (heading toward +z) is a rotation about -y.
     const double error = wrapAngle(targets_[i] - headingOf(motion));

@@ -8,9 +8,9 @@
 namespace flock2 {
 
 double wrapAngle(double radians) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  constexpr double kTwoPi = 2.0 * kPi;
   double wrapped = std::remainder(radians, kTwoPi);  // in [-pi, pi]
-  if (wrapped <= -std::numbers::pi) wrapped += kTwoPi;
+  if (wrapped <= -kPi) wrapped += kTwoPi;
   return wrapped;
 }
 

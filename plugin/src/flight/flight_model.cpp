@@ -47,9 +47,7 @@ FlightModel::FlightModel(const FlightParams& params)
 }
 
 Vec3 airflowDirection(const BodyState& state, const BodyFrame& frame, const Vec3& wind) {
-  const Vec3 air = state.velocity - wind;
-  const double speed = air.norm();
-  return speed > 1e-6 ? Vec3(air / speed) : frame.forward;
+  return motionDirection(state.velocity - wind, frame);
 }
 
 double angleOfAttack(const BodyFrame& frame, const Vec3& airflow) {

@@ -1,5 +1,7 @@
 #include "flock2/flight/wing_profile.hpp"
 
+#include "flock2/flight/body_state.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -28,17 +30,16 @@ WingProfile::WingProfile(const FlightParams& p)
   require(p.wing_span > 0, "wing_span must be > 0 m");
   require(p.lift_coefficient_trim > 0, "lift_coefficient_trim must be > 0");
   require(p.drag_coefficient_trim > 0, "drag_coefficient_trim must be > 0");
-  require(p.stall_angle > 0 && p.stall_angle < std::numbers::pi / 4,
-          "stall_angle must be in (0, 45) degrees");
+  require(p.stall_angle > 0 && p.stall_angle < kPi / 4, "stall_angle must be in (0, 45) degrees");
   require(p.stall_sharpness > 0, "stall_sharpness must be > 0 per rad");
   const double aspect = p.wing_span * p.wing_span / p.wing_area;
-  slope_ = 2.0 * std::numbers::pi / (1.0 + 2.0 / aspect);
+  slope_ = 2.0 * kPi / (1.0 + 2.0 / aspect);
   // Calibrate C_L0 so that the blended curve passes exactly through C_L,trim at alpha = 0.
   lift_at_zero_ = p.lift_coefficient_trim / (1.0 - stallBlend(0.0));
   // The attached branch: walk from alpha = 0 in 0.01 degree steps until C_L stops rising
   // (positive stall) and stops falling (negative stall), within +-45 degrees.
-  const double step = 0.01 * std::numbers::pi / 180.0;
-  const double limit = std::numbers::pi / 4;
+  const double step = 0.01 * kPi / 180.0;
+  const double limit = kPi / 4;
   max_angle_ = 0.0;
   while (max_angle_ < limit && liftCoefficient(max_angle_ + step) > liftCoefficient(max_angle_)) {
     max_angle_ += step;

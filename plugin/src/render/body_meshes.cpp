@@ -19,7 +19,7 @@ void addRevolution(TriangleMesh& m, const std::vector<std::pair<double, double>>
   const int base = int(m.vertexCount());
   for (const auto& [r, y] : profile) {
     for (int k = 0; k < sides; ++k) {
-      const double a = 2 * std::numbers::pi * k / sides;
+      const double a = 2 * kPi * k / sides;
       addVertex(m, Vec3(r * std::cos(a), y, r * std::sin(a)));
     }
   }
@@ -62,7 +62,7 @@ void addShape(TriangleMesh& m, const btCollisionShape& shape, const btTransform&
       const double r = static_cast<const btSphereShape&>(shape).getRadius();
       std::vector<std::pair<double, double>> profile;
       for (int k = 1; k < 12; ++k) {
-        const double a = std::numbers::pi * k / 12 - std::numbers::pi / 2;
+        const double a = kPi * k / 12 - kPi / 2;
         profile.emplace_back(r * std::cos(a), r * std::sin(a));
       }
       addRevolution(m, profile, 24);
@@ -78,11 +78,11 @@ void addShape(TriangleMesh& m, const btCollisionShape& shape, const btTransform&
       const double r = c.getRadius(), half = c.getHalfHeight();
       std::vector<std::pair<double, double>> profile;
       for (int k = 1; k <= 6; ++k) {  // lower cap, then upper cap
-        const double a = std::numbers::pi / 2 * k / 6;
+        const double a = kPi / 2 * k / 6;
         profile.emplace_back(r * std::sin(a), -half - r * std::cos(a));
       }
       for (int k = 6; k >= 1; --k) {
-        const double a = std::numbers::pi / 2 * k / 6;
+        const double a = kPi / 2 * k / 6;
         profile.emplace_back(r * std::sin(a), half + r * std::cos(a));
       }
       addRevolution(m, profile, 24);

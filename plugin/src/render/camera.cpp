@@ -23,7 +23,7 @@ Eigen::Matrix4d Camera::view() const {
 }
 
 Eigen::Matrix4d Camera::projection(double aspect) const {
-  const double t = 1.0 / std::tan(0.5 * fov * std::numbers::pi / 180.0);
+  const double t = 1.0 / std::tan(0.5 * fov * kPi / 180.0);
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
   p(0, 0) = t / aspect;
   p(1, 1) = t;

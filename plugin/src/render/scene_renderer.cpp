@@ -72,7 +72,7 @@ Camera SceneRenderer::cameraAt(double time) const {
   }
   c.target = centroid_;
   if (settings_.camera == CameraMode::kOrbit) {
-    const double a = 2 * std::numbers::pi * time / settings_.orbit_period;
+    const double a = 2 * kPi * time / settings_.orbit_period;
     c.position = centroid_ + Vec3(settings_.distance * std::cos(a), settings_.elevation,
                                   settings_.distance * std::sin(a));
   } else {  // follow: behind the flock along its mean horizontal velocity

@@ -3,9 +3,6 @@
 #include <numbers>
 
 namespace flock2 {
-namespace {
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-}
 
 std::int64_t Scene::birdCount() const {
   std::int64_t n = 0;
@@ -15,7 +12,7 @@ std::int64_t Scene::birdCount() const {
 
 FlightParams Scene::flightParams() const {
   FlightParams p = flight;
-  p.stall_angle = stall_angle_deg * kRadPerDeg;
+  p.stall_angle = radians(stall_angle_deg);
   p.air_density = world.air_density;  // one air and one gravity: [world]
   p.gravity = world.gravity;
   return p;
@@ -25,15 +22,15 @@ NeighbourParams Scene::neighbourParams() const {
   NeighbourParams p;
   p.neighbours = int(neighbours);
   p.radius = radius;
-  p.field_of_view = field_of_view_deg * kRadPerDeg;
+  p.field_of_view = radians(field_of_view_deg);
   return p;
 }
 
 SocialParams Scene::socialParams() const {
   SocialParams p = social;
-  p.integrator.max_heading_error = max_heading_error_deg * kRadPerDeg;
-  p.integrator.pitch_min = pitch_target_min_deg * kRadPerDeg;
-  p.integrator.pitch_max = pitch_target_max_deg * kRadPerDeg;
+  p.integrator.max_heading_error = radians(max_heading_error_deg);
+  p.integrator.pitch_min = radians(pitch_target_min_deg);
+  p.integrator.pitch_max = radians(pitch_target_max_deg);
   return p;
 }
 
@@ -51,7 +48,7 @@ AltitudeLimits Scene::altitudeLimits() const {
 
 FlightParams Scene::predatorFlightParams() const {
   FlightParams p = predator_flight;
-  p.stall_angle = predator_stall_angle_deg * kRadPerDeg;
+  p.stall_angle = radians(predator_stall_angle_deg);
   p.air_density = world.air_density;
   p.gravity = world.gravity;
   return p;
@@ -59,13 +56,13 @@ FlightParams Scene::predatorFlightParams() const {
 
 ObstacleAvoidanceParams Scene::avoidanceParams() const {
   ObstacleAvoidanceParams p = avoidance;
-  p.ray_angle = avoidance_ray_angle_deg * kRadPerDeg;
+  p.ray_angle = radians(avoidance_ray_angle_deg);
   return p;
 }
 
 PredatorEscapeParams Scene::escapeParams() const {
   PredatorEscapeParams p = escape;
-  p.field_of_view = escape_fov_deg * kRadPerDeg;
+  p.field_of_view = radians(escape_fov_deg);
   return p;
 }
 

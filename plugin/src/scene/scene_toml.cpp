@@ -160,13 +160,13 @@ void TableReader::angle(const char* key, double& out, Range range, const char* d
   const double default_deg = out;
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   number(key, out, range, "degrees", doc);
-  constexpr double kTwoPi = 6.283185307179586;
+  constexpr double kTwoPi = 2 * kPi;
   if (n && out != default_deg && out != 0 && std::abs(out) < kTwoPi &&
       std::abs(default_deg) >= 15) {
     ctx_->warn(at(*n, key), label(key) + fmt(out) + " degrees is less than 2 pi; angles are in " +
                                 "degrees here (the default is " + fmt(default_deg) +
                                 "); if you meant " + fmt(out) + " rad, write " +
-                                fmt(std::round(out * 180 / 3.141592653589793 * 10) / 10));
+                                fmt(std::round(degrees(out) * 10) / 10));
   }
 }
 

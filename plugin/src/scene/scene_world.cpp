@@ -1,5 +1,5 @@
-#include "flock2/bullet/demand_chain.hpp"
 #include "flock2/scene/scene_world.hpp"
+#include "flock2/bullet/demand_chain.hpp"
 
 #include <btBulletDynamicsCommon.h>
 
@@ -44,13 +44,11 @@ const btCollisionObject* SceneInstance::ground() const {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
 // Rotation of an [[obstacle]]: about x, then y, then z (world axes) [deg].
 Quat obstacleRotation(const Vec3& degrees) {
-  return Quat(Eigen::AngleAxisd(degrees.z() * kRadPerDeg, Vec3::UnitZ()) *
-              Eigen::AngleAxisd(degrees.y() * kRadPerDeg, Vec3::UnitY()) *
-              Eigen::AngleAxisd(degrees.x() * kRadPerDeg, Vec3::UnitX()));
+  return Quat(Eigen::AngleAxisd(radians(degrees.z()), Vec3::UnitZ()) *
+              Eigen::AngleAxisd(radians(degrees.y()), Vec3::UnitY()) *
+              Eigen::AngleAxisd(radians(degrees.x()), Vec3::UnitX()));
 }
 
 // The scene's obstacles; mesh files read once per (file, scale).
@@ -145,7 +143,6 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
 
   // Spawns: per bird, position draws then one heading draw, flocks in file order.
   std::mt19937_64 rng(scene.simulation.seed);
-  constexpr double kRad = std::numbers::pi / 180.0;
   for (const FlockSpawn& f : scene.flocks) {
     for (std::int64_t b = 0; b < f.count; ++b) {
       Vec3 offset;
@@ -158,7 +155,7 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
         offset = Vec3(uniform(rng, -0.5, 0.5) * f.size.x(), uniform(rng, -0.5, 0.5) * f.size.y(),
                       uniform(rng, -0.5, 0.5) * f.size.z());
       }
-      const double heading = (f.heading + uniform(rng, -0.5, 0.5) * f.heading_spread) * kRad;
+      const double heading = radians(f.heading + uniform(rng, -0.5, 0.5) * f.heading_spread);
       const Vec3 velocity = f.speed * Vec3(std::cos(heading), 0.0, std::sin(heading));
       flock.addBird({box.wrapped(f.center + offset), velocity});
     }
@@ -179,7 +176,7 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world, c
     }
     predators.setDemandSource(inst->predator_chain_.get());
     for (const PredatorSpawn& p : scene.predators) {
-      const double heading = p.heading * kRadPerDeg;
+      const double heading = radians(p.heading);
       predators.addBird(
           {box.wrapped(p.position), p.speed * Vec3(std::cos(heading), 0.0, std::sin(heading))});
     }

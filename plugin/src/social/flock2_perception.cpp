@@ -14,7 +14,7 @@ Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox
 
 Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
   if (positions.empty()) return Vec3::Zero();
-  const double two_pi = 2.0 * std::numbers::pi;
+  const double two_pi = 2.0 * kPi;
   Vec3 sum = Vec3::Zero();
   double cx = 0, sx = 0, cz = 0, sz = 0;
   for (const Vec3& p : positions) {
@@ -61,8 +61,7 @@ void Flock2Perception::mapTerms(const SubstepView& view, std::span<TurnDemand> t
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
-    const double speed = s.velocity[i].norm();
-    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    const Vec3 motion = motionDirection(s.velocity[i], frame);
     terms[i] = integrateTargets(targets_[std::size_t(i)], frame, motion, onSphere(terms[i]),
                                 params_.integrator, view.dt);
   }
@@ -84,8 +83,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3& pos = s.position[i];
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
-    const double speed = s.velocity[i].norm();
-    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    const Vec3 motion = motionDirection(s.velocity[i], frame);
     // The frame the bearings are measured in (SocialParams::bearing_frame).
     const Quat q = p.bearing_frame == BearingFrame::kMotion
                        ? levelOrientationOr(motion, s.orientation[i])

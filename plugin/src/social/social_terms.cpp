@@ -76,7 +76,7 @@ TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion, double heigh
 }
 
 TurnDemand onSphere(const TurnDemand& sum) {
-  const double half_pi = 0.5 * std::numbers::pi;
+  const double half_pi = 0.5 * kPi;
   return {wrapAngle(sum.yaw), std::clamp(sum.pitch, -half_pi, half_pi)};
 }
 

@@ -118,7 +118,7 @@ void Hunter::computeDemands(const SubstepView& view, std::span<TurnDemand> deman
     const Vec3& pos = s.position[k];
     const BodyFrame frame = BodyFrame::of(s.orientation[k]);
     const double speed = s.velocity[k].norm();
-    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[k] / speed) : frame.forward;
+    const Vec3 motion = motionDirection(s.velocity[k], frame);
     p.nearest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < prey.size(); ++i) {
       p.nearest = std::min(p.nearest, box_.displacement(pos, prey.position[i]).norm());

@@ -13,7 +13,7 @@ ObstacleAvoidance::ObstacleAvoidance(const ObstacleField& field, const ObstacleA
     : field_(field), params_(p) {
   if (!(p.look_ahead > 0)) throw std::invalid_argument("obstacle look_ahead must be > 0 m");
   if (!(p.strength >= 0)) throw std::invalid_argument("obstacle strength must be >= 0");
-  if (!(p.ray_angle >= 0 && p.ray_angle < 0.5 * std::numbers::pi)) {
+  if (!(p.ray_angle >= 0 && p.ray_angle < 0.5 * kPi)) {
     throw std::invalid_argument("obstacle ray_angle must be in [0, 90) degrees");
   }
 }
@@ -35,8 +35,7 @@ void ObstacleAvoidance::addDemands(const SubstepView& view, std::span<TurnDemand
     const Vec3& pos = s.position[i];
     if (!field_.anyWithin(pos, L)) continue;
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
-    const double speed = s.velocity[i].norm();
-    const Vec3 motion = speed > 1e-6 ? Vec3(s.velocity[i] / speed) : frame.forward;
+    const Vec3 motion = motionDirection(s.velocity[i], frame);
     // The fan: along the motion, and tilted toward the body's side and up axes.
     Vec3 side = frame.side - frame.side.dot(motion) * motion;
     if (side.squaredNorm() < 1e-12) side = motion.unitOrthogonal();

@@ -18,7 +18,7 @@ PredatorEscape::PredatorEscape(const Flock* predators, const PredatorEscapeParam
   if (!(p.detection_radius > 0))
     throw std::invalid_argument("escape detection_radius must be > 0 m");
   if (!(p.strength >= 0)) throw std::invalid_argument("escape strength must be >= 0");
-  if (!(p.field_of_view >= 0 && p.field_of_view <= 2 * std::numbers::pi + 1e-12)) {
+  if (!(p.field_of_view >= 0 && p.field_of_view <= 2 * kPi + 1e-12)) {
     throw std::invalid_argument("escape fov must be in [0, 360] degrees");
   }
   positions_.reserve(predators_ ? predators_->size() : 0);
@@ -50,7 +50,7 @@ void PredatorEscape::addDemands(const SubstepView& view, std::span<TurnDemand> d
   }
   const double D = params_.detection_radius;
   const double cos_half = std::cos(0.5 * params_.field_of_view);
-  const bool all_round = params_.field_of_view >= 2 * std::numbers::pi - 1e-9;
+  const bool all_round = params_.field_of_view >= 2 * kPi - 1e-9;
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {

@@ -3,6 +3,8 @@
 
 #include <Eigen/Geometry>
 
+#include <numbers>
+
 namespace flock2 {
 
 using Vec3 = Eigen::Vector3d;
@@ -11,6 +13,15 @@ using Mat3 = Eigen::Matrix3d;
 
 /// World "up" (y up, gravity along -y; docs/design.md, "Frames and units").
 inline const Vec3 kWorldUp{0.0, 1.0, 0.0};
+
+/// pi, and the one conversion between degrees (scene files, reports) and radians (the model).
+inline constexpr double kPi = std::numbers::pi;
+constexpr double radians(double degrees) {
+  return degrees * (kPi / 180.0);
+}
+constexpr double degrees(double radians) {
+  return radians * (180.0 / kPi);
+}
 
 /// The kinematic state of one bird at the start of a substep, world frame, SI units.
 struct BodyState {
@@ -33,6 +44,13 @@ struct BodyFrame {
     return {r.col(0), r.col(1), r.col(2)};
   }
 };
+
+/// A bird's direction of motion: `velocity` [m/s] normalised, or the body's forward axis when
+/// it is slower than 1e-6 m/s (the one fallback every stage uses).
+inline Vec3 motionDirection(const Vec3& velocity, const BodyFrame& frame) {
+  const double speed = velocity.norm();
+  return speed > 1e-6 ? Vec3(velocity / speed) : frame.forward;
+}
 
 /// Wraps an angle into (-pi, pi] [rad].
 double wrapAngle(double radians);

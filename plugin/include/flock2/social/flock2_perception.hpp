@@ -11,12 +11,6 @@
 
 namespace flock2 {
 
-/// Where the ground and the ceiling are, for the altitude bands [m, world y].
-struct AltitudeLimits {
-  double ground = 0.0;
-  double ceiling = 150.0;
-};
-
 /// Sums, per bird, avoidance (nearest visible bird), alignment and cohesion (its k nearest
 /// visible birds), the peripheral boundary term toward the flock centroid (or, with
 /// BoundaryCentroid::kVisible, toward the centroid of the birds the bird sees), and the ground

@@ -7,6 +7,7 @@
 #include "flock2/neighbours/periodic_box.hpp"
 #include "flock2/social/flock2_perception.hpp"
 #include "flock2/social/perception_interfaces.hpp"
+#include "flock2/social/social_params.hpp"
 
 namespace flock2 {
 

@@ -5,6 +5,12 @@
 
 namespace flock2 {
 
+/// Where the ground and the ceiling are, for the altitude bands [m, world y].
+struct AltitudeLimits {
+  double ground = 0.0;
+  double ceiling = 150.0;
+};
+
 /// The point a peripheral bird turns toward (SocialParams::boundary_centroid).
 enum class BoundaryCentroid {
   kFlock,       ///< the centroid of all birds of the flock (paper section 2.6)

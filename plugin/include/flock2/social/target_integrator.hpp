@@ -32,7 +32,7 @@ struct TargetIntegratorParams {
   /// The heading target is kept within this of the bird's heading [rad], so a demand the body
   /// cannot follow does not wind up (ours: 90 degrees; the author's kinematic turn never lags
   /// far enough to need it).
-  double max_heading_error = 0.5 * 3.14159265358979323846;
+  double max_heading_error = 0.5 * kPi;
   double pitch_min = -40.0 * 3.14159265358979323846 / 180;  ///< [rad], the author's pitch_min
   double pitch_max = 20.0 * 3.14159265358979323846 / 180;   ///< [rad], the author's pitch_max
 };

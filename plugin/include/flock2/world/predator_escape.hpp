@@ -22,7 +22,7 @@ struct PredatorEscapeParams {
   /// Full cone in which a bird sees a predator [rad]. Ours: 360 degrees, because escape in
   /// starlings is also triggered by neighbours' reactions and by sound; set 290 degrees to use
   /// the social field of view (Appendix A).
-  double field_of_view = 2.0 * 3.141592653589793;
+  double field_of_view = 2.0 * kPi;
   /// k_escape (dimensionless): the demand is k (1 - d/D) times the yaw and pitch [rad] of the
   /// direction away from the nearest predator in view.
   double strength = 1.0;
