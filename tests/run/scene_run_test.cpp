@@ -322,3 +322,55 @@ TEST(SceneRunCollision, FlocksApartDoNotMixAndFlocksTogetherDo) {
 
 }  // namespace
 }  // namespace flock2
+
+namespace flock2 {
+namespace {
+
+// A run that diverges (an attitude servo with almost no damping) stops with NonFiniteError, and
+// every streamed output ends at a whole row. (runScene flushes every output before it throws;
+// the writers' destructors would flush them during the unwinding too, so this checks the
+// behaviour a user sees, not which of the two did it.)
+TEST(SceneRun, ANonFiniteStopLeavesEveryOutputAtAWholeRow) {
+  const std::string text = R"(
+[simulation]
+duration = 5.0
+settle_time = 0.5
+[flight]
+attitude_bandwidth = 12.0
+attitude_damping = 0.02
+[output]
+trajectory_every = 20
+observables = true
+observables_interval = 0.25
+spectrum = true
+spectrum_window = 32
+[[flock]]
+count = 200
+radius = 15.0
+center = [0.0, 60.0, 0.0]
+[[predator]]
+position = [0.0, 100.0, -40.0]
+)";
+  const fs::path out = scratch("non-finite");
+  EXPECT_THROW(runScene(parseScene(text, "inline.toml"), {out, 2, {}}), NonFiniteError);
+  for (const char* file : {"series.csv", "trajectory.csv", "observables.csv", "predators.csv",
+                           "catches.csv", "spectrum.csv", "spectrogram.csv"}) {
+    const std::string s = slurp(out / file);
+    ASSERT_FALSE(s.empty()) << file;
+    EXPECT_EQ(s.back(), '\n') << file << " ends inside a row";
+    std::istringstream in(s);
+    std::string header, line;
+    std::getline(in, header);
+    const auto fields = std::count(header.begin(), header.end(), ',');
+    long rows = 0;
+    while (std::getline(in, line)) {
+      EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields) << file << ": " << line;
+      ++rows;
+    }
+    if (std::string(file) != "catches.csv") EXPECT_GT(rows, 1) << file;
+  }
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace flock2
