@@ -43,9 +43,6 @@ inline Range above(double lo) {
 inline Range between(double lo, double hi) {
   return {lo, hi, false, false};
 }
-inline Range anyNumber() {
-  return {};
-}
 
 constexpr std::int64_t kMaxCount = 1'000'000'000;
 

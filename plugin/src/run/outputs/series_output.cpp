@@ -205,7 +205,7 @@ class SeriesOutput final : public RunOutput {
     if (run.scene.flocks.size() >= 2) groups_.push_back(std::make_unique<CollisionColumns>(run));
     if (!run.scene.obstacles.empty()) groups_.push_back(std::make_unique<ObstacleColumns>());
     if (!run.scene.predators.empty()) groups_.push_back(std::make_unique<PredatorColumns>());
-    row_.reserve(columns(run.scene).size());
+    row_.reserve(seriesColumns().size() + worldSeriesColumns(run.scene).size());
   }
 
   static std::vector<std::string> columns(const Scene& scene) {
