@@ -113,7 +113,8 @@ foreach(case
     "render_threads_zero|error: --threads: expected a thread count from 1 to 1024, got 0|render;scenes/quick.toml;--threads;0"
     "render_size|error: --size 20000x100: \\[render\\] width: expected an integer in \\[16, [0-9]+\\] pixels, got 20000|render;scenes/quick.toml;--size;20000x100"
     "scene_after_set|error: --set took \"scenes/quick.toml\" as an override \\(it has no '='\\), so no scene was given. put the scene file before --set|run;--set;social.boundary=0.4;scenes/quick.toml"
-    "check_bad_scene|error: |check;scenes/quick.toml;--set;social.fov=400")
+    "check_bad_scene|error: |check;scenes/quick.toml;--set;social.fov=400"
+    "delay_not_whole_substeps|error: --set social.perception_delay: \\[social\\] perception_delay: must be a whole number of substeps \\(dt 0.005 s\\): use 0.075 or 0.08|run;scenes/quick.toml;--set;social.perception_delay=0.076")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 regex)

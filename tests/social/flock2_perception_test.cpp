@@ -239,5 +239,51 @@ TEST(Flock2Perception, UnderTheIntegratingReadingAChainTermIsAnIncrementOfTheTar
   EXPECT_NEAR(integrating.targets()[0].heading, 0.3, 1e-12);
 }
 
+TEST(Flock2Perception, UnderAVisionDelayABirdActsOnWhatItSawThatManySubstepsAgo) {
+  // Bird 0 sees bird 1 ahead and to the right; from substep 3 on, bird 1 is to the left. With a
+  // delay of 2 substeps, bird 0 turns to nothing for 2 substeps, then to the right for 3
+  // substeps (what it saw at substeps 1-3), then to the left. A bird added later has seen
+  // nothing yet either.
+  Fixture f({Vec3(0, 50, 0), Vec3(5, 50, 2)});
+  f.neighbours.count[0] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  f.neighbours.visible[0] = 1;
+  f.params.cohesion = 0.1;
+  f.params.perception_delay_steps = 2;
+  Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+  perception.resize(2);
+  const double right = cohesionTerm(f.snapshot.orientation[0], Vec3(5, 0, 2), 0.1).yaw;
+  const double left = cohesionTerm(f.snapshot.orientation[0], Vec3(5, 0, -2), 0.1).yaw;
+  ASSERT_GT(right, 0.01);
+  ASSERT_LT(left, -0.01);
+  const std::vector<double> expected = {0, 0, right, right, right, left, left};
+  std::vector<TurnDemand> demands(2);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    if (k == 3) f.snapshot.position[1] = Vec3(5, 50, -2);
+    perception.computeDemands({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, demands);
+    EXPECT_NEAR(demands[0].yaw, expected[k], 1e-12) << "substep " << k + 1;
+  }
+  // A third bird joins and sees bird 1 at once: its first two demands are zero.
+  f.snapshot.resize(3);
+  f.snapshot.position[2] = Vec3(0, 50, -4);
+  f.snapshot.velocity[2] = Vec3(10, 0, 0);
+  f.neighbours.resize(3);  // clears every bird's neighbours: set bird 0's again
+  f.neighbours.count[0] = f.neighbours.count[2] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  f.neighbours.visible[0] = 1;
+  f.neighbours.nearest[2][0] = 1;
+  f.neighbours.visible[2] = 1;
+  perception.resize(3);
+  demands.resize(3);
+  for (int k = 0; k < 3; ++k) {
+    perception.computeDemands({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, demands);
+    if (k < 2)
+      EXPECT_EQ(demands[2].yaw, 0.0) << "substep " << k + 1 << " after joining";
+    else
+      EXPECT_GT(demands[2].yaw, 0.01) << "it sees bird 1 to its right";
+    EXPECT_NEAR(demands[0].yaw, left, 1e-12) << "bird 0 keeps its delay line";
+  }
+}
+
 }  // namespace
 }  // namespace flock2

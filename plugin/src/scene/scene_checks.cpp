@@ -215,6 +215,16 @@ void checkScene(Scene& s, Context& ctx, SceneReaders& r) {
   auto& t = r.tables;
   checkCombinations(s, ctx, t.at("simulation"), t.at("world"), t.at("flight"), t.at("output"),
                     r.arrays["flock"]);
+  // The vision delay is a whole number of substeps, not rounded to one.
+  const double delay_steps = s.perception_delay / s.simulation.dt;
+  if (std::abs(delay_steps - std::round(delay_steps)) > 1e-6) {
+    const double lo = std::floor(delay_steps) * s.simulation.dt;
+    const double hi = std::ceil(delay_steps) * s.simulation.dt;
+    const TableReader& social = t.at("social");
+    ctx.error(social.whereOf("perception_delay"),
+              social.label("perception_delay") + "must be a whole number of substeps (dt " +
+                  fmt(s.simulation.dt) + " s): use " + fmt(lo) + " or " + fmt(hi));
+  }
   if (!ctx.errors.empty()) return;
   checkWorldObjects(s, ctx, t.at("simulation"), t.at("predator_flight"), t.at("hunt"),
                     r.arrays["obstacle"], r.arrays["predator"]);

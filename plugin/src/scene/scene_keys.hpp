@@ -178,6 +178,9 @@ void socialKeys(V& v, Scene& s) {
           "integrating: lower limit of the pitch target (the author's pitch_min)");
   v.angle("pitch_target_max", s.pitch_target_max_deg, between(0, 90),
           "integrating: upper limit of the pitch target (the author's pitch_max)");
+  v.number("perception_delay", s.perception_delay, between(0, 1), "s",
+           "vision delay: a bird acts on the social terms it formed this long ago, a whole "
+           "number of substeps; 0 = none (the paper's model; it cites 76 ms, Pomeroy 1977)");
 }
 
 template <class V>

@@ -1,8 +1,10 @@
 #include "flock2/social/flock2_perception.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "flock2/social/social_terms.hpp"
 
@@ -42,6 +44,29 @@ Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
 void Flock2Perception::resize(std::size_t birds) {
   boundary_active_.resize(birds, 0);
   if (params_.targets == TargetReading::kIntegrating) targets_.resize(birds, TargetState{});
+  // A bird added later has seen nothing yet: its delayed sums are zero.
+  const std::size_t old_birds = params_.perception_delay_steps > 0
+                                    ? delayed_.size() / std::size_t(params_.perception_delay_steps)
+                                    : 0;
+  if (params_.perception_delay_steps > 0 && birds != old_birds) {
+    std::vector<TurnDemand> grown(std::size_t(params_.perception_delay_steps) * birds);
+    for (std::size_t d = 0; d < std::size_t(params_.perception_delay_steps); ++d) {
+      for (std::size_t i = 0; i < std::min(birds, old_birds); ++i) {
+        grown[d * birds + i] = delayed_[d * old_birds + i];
+      }
+    }
+    delayed_ = std::move(grown);
+  }
+}
+
+void Flock2Perception::delay(std::span<TurnDemand> terms) {
+  const std::size_t n = terms.size();
+  assert(delayed_.size() == std::size_t(params_.perception_delay_steps) * n &&
+         "Flock2Perception::resize() was not called");
+  // Swap this substep's sums with the oldest in the line, then advance the line.
+  TurnDemand* slot = delayed_.data() + delay_slot_ * n;
+  for (std::size_t i = 0; i < n; ++i) std::swap(terms[i], slot[i]);
+  delay_slot_ = (delay_slot_ + 1) % std::size_t(params_.perception_delay_steps);
 }
 
 void Flock2Perception::computeDemands(const SubstepView& view, std::span<TurnDemand> demands) {
@@ -134,6 +159,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
                      p.ground_band, p.ground_strength, p.ceiling_band, p.ceiling_strength));
     demands[i] = sum;  // wrapped onto the sphere in mapTerms(), after any chained terms
   }
+  if (p.perception_delay_steps > 0) delay(demands);
 }
 
 }  // namespace flock2

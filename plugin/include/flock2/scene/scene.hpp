@@ -181,6 +181,7 @@ struct Scene {
   double max_heading_error_deg = 90.0;  ///< [social] max_heading_error [deg] (integrating)
   double pitch_target_min_deg = -40.0;  ///< [social] pitch_target_min [deg] (integrating)
   double pitch_target_max_deg = 20.0;   ///< [social] pitch_target_max [deg] (integrating)
+  double perception_delay = 0.0;        ///< [social] perception_delay [s], whole substeps
   std::vector<FlockSpawn> flocks;
   std::vector<ObstacleSpec> obstacles;  ///< [[obstacle]]
   /// [avoidance]: obstacle avoidance of birds and predators (angles as radians here; the file's

@@ -18,7 +18,10 @@ namespace flock2 {
 /// centroid is the mean position of all birds, on wrapped axes the circular mean, recomputed
 /// every substep.
 /// With SocialParams::targets = kIntegrating the sum is an increment of each bird's targets
-/// (integrateTargets), which this object keeps from substep to substep.
+/// (integrateTargets), which this object keeps from substep to substep. With
+/// SocialParams::perception_delay_steps = D > 0, computeTerms() returns the sums formed D
+/// substeps earlier (zero for the first D substeps: nothing seen yet); terms a DemandChain adds
+/// after it are not delayed.
 class Flock2Perception final : public TurnDemandSource {
  public:
   Flock2Perception(const SocialParams& params, const PeriodicBox& box,
@@ -43,11 +46,17 @@ class Flock2Perception final : public TurnDemandSource {
   const SocialParams& params() const { return params_; }
 
  private:
+  // Replaces each bird's sum by the one it formed perception_delay_steps substeps ago.
+  void delay(std::span<TurnDemand> terms);
+
   SocialParams params_;
   PeriodicBox box_;
   AltitudeLimits limits_;
   std::vector<std::uint8_t> boundary_active_;
   std::vector<TargetState> targets_;  // per bird, integrating reading only
+  // The vision delay line: D substeps x birds sums, slot `delay_slot_` the oldest.
+  std::vector<TurnDemand> delayed_;
+  std::size_t delay_slot_ = 0;
   Vec3 centroid_ = Vec3::Zero();
 };
 

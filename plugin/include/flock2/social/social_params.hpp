@@ -83,6 +83,11 @@ struct SocialParams {
   /// equations"): the author's integrating targets (the default: the murmuration evidence,
   /// docs/murmuration/readings.md) or the literal reading of eqs. 17-19.
   TargetReading targets = TargetReading::kIntegrating;
+  /// Perception (vision) delay in substeps: a bird acts on the social terms it formed this many
+  /// substeps ago (neighbours' positions and velocities, and its own frame, as they were then).
+  /// 0 = none (the paper's model). The paper cites 76 ms for the starling's visual reaction
+  /// (section 2.7, Pomeroy 1977); the scene key social.perception_delay is in seconds.
+  int perception_delay_steps = 0;
   TargetIntegratorParams integrator;  ///< used by TargetReading::kIntegrating
 };
 
