@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -82,6 +84,38 @@ TEST(FlightModel, RejectsImpossibleParametersByName) {
   p = FlightParams{};
   p.reaction_time = 0;
   EXPECT_THROW(FlightModel{p}, std::invalid_argument);
+}
+
+// Along the path in a level coordinated turn at bank phi: thrust minus drag minus the backward
+// part of the body-up lift, L sin(alpha), with L cos(alpha) = m g / cos(phi) [N].
+double levelTurnSurplus(const FlightModel& m, double speed, double bank) {
+  const FlightParams& p = m.params();
+  const double qa = 0.5 * p.air_density * speed * speed * p.wing_area;
+  const double needed = p.mass * p.gravity / std::cos(bank);
+  double lift = needed, alpha = 0;
+  for (int k = 0; k < 50; ++k) {
+    alpha = m.wing().angleForLift(lift / qa);
+    lift = needed / std::cos(alpha);
+  }
+  return p.thrust - qa * m.wing().dragCoefficient(alpha) - lift * std::sin(alpha);
+}
+
+TEST(FlightModel, UnderConstantThrustASustainedBankCostsTheCruiseBranch) {
+  // Lift along the body up axis tilts back by the angle of attack, an induced drag L sin(alpha)
+  // that grows as the bird slows. Wings level, 10 m/s is a stable cruise (surplus > 0 below it,
+  // < 0 above) and a second, unstable balance lies near 6.5 m/s; in a sustained 30 degree bank
+  // the cruise moves below 9 m/s, and at 45 degrees the thrust cannot hold any speed between 5
+  // and 12 m/s (docs/murmuration/readings.md, "Two speed branches").
+  const FlightModel m{FlightParams{}};
+  const double deg = std::numbers::pi / 180;
+  EXPECT_NEAR(levelTurnSurplus(m, 10.0, 0.0), 0.0, 1e-3);
+  EXPECT_GT(levelTurnSurplus(m, 9.0, 0.0), 0.01);
+  EXPECT_LT(levelTurnSurplus(m, 11.0, 0.0), -0.01);
+  EXPECT_GT(levelTurnSurplus(m, 7.0, 0.0), 0.0);
+  EXPECT_LT(levelTurnSurplus(m, 6.2, 0.0), 0.0);
+  EXPECT_LT(levelTurnSurplus(m, 9.5, 30 * deg), 0.0);
+  EXPECT_GT(levelTurnSurplus(m, 8.6, 30 * deg), 0.0);
+  for (double v = 5.0; v <= 12.0; v += 0.1) EXPECT_LT(levelTurnSurplus(m, v, 45 * deg), 0.0) << v;
 }
 
 }  // namespace
