@@ -143,6 +143,29 @@ TEST(Flock2Perception, APeripheralBirdTurnsTowardTheFlockOrTheVisibleCentroid) {
   EXPECT_EQ(f.demandOfBird0().yaw, 0.0);
 }
 
+TEST(Flock2Perception, WithBoundaryInViewABirdSteersOnlyToACentreItCanSee) {
+  // Bird 0 flies along +x and sees nobody; the flock is first straight behind it (inside the
+  // 70 degree blind cone of a 290 degree field of view), then behind and to the side, at 135
+  // degrees from its forward axis (inside the field of view).
+  for (const double z : {0.0, -60.0}) {
+    std::vector<Vec3> positions = {Vec3(0, 50, 0)};
+    for (int k = 0; k < 20; ++k) positions.push_back(Vec3(-60, 50, z));
+    Fixture f(positions);
+    f.params.boundary = 0.1;
+    f.params.boundary_size = 20;
+    const TurnDemand paper = f.demandOfBird0();
+    EXPECT_GT(std::abs(paper.yaw), 0.05) << "the paper's term acts whatever the direction";
+    f.params.boundary_in_view = true;
+    f.params.field_of_view = 290.0 * std::numbers::pi / 180;
+    const TurnDemand in_view = f.demandOfBird0();
+    if (z == 0.0) {
+      EXPECT_EQ(in_view.yaw, 0.0) << "the centre is in the blind cone: the bird flies on";
+    } else {
+      EXPECT_EQ(in_view.yaw, paper.yaw) << "the centre is in view: the paper's term";
+    }
+  }
+}
+
 TEST(Flock2Perception, UnderTheCentralityWeightAnEdgeBirdIsPulledAndAnInteriorOneIsNot) {
   // Bird 0 at the origin; its neighbours 1 and 2 both ahead-right (an edge bird), or 3 and 4 on
   // opposite sides (inside). The flock's centroid is far behind-left.

@@ -32,6 +32,7 @@ SocialParams Scene::socialParams() const {
   p.integrator.max_heading_error = radians(max_heading_error_deg);
   p.integrator.pitch_min = radians(pitch_target_min_deg);
   p.integrator.pitch_max = radians(pitch_target_max_deg);
+  p.field_of_view = radians(field_of_view_deg);
   p.perception_delay_steps = int(std::lround(perception_delay / simulation.dt));
   return p;
 }

@@ -149,6 +149,10 @@ void socialKeys(V& v, Scene& s) {
   v.choice("bearing_frame", p.bearing_frame,
            "where the terms measure bearings from: the body axes, or the direction of motion "
            "with wings level (ours: removes the angle of attack from the pitch bearings)");
+  v.boolean("boundary_in_view", p.boundary_in_view,
+            "the boundary term acts only while the centre it steers to lies inside the bird's "
+            "field of view (fov); a bird at the front of a flock flies on (ours, after "
+            "Hildenbrandt et al. 2010's rear blind sector)");
   v.number("centrality_floor", p.centrality_floor, {0, 1, false, true}, "",
            "with \"centrality\": the weight is k_bound ((C - floor)/(1 - floor))^2 above the "
            "floor, 0 below (Hildenbrandt's border threshold: 0.35)");

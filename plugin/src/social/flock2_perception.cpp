@@ -103,6 +103,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   // The unit vectors to the neighbours cost a square root each; only the centrality weight uses
   // them.
   const bool centrality_used = p.boundary_weight == BoundaryWeight::kCentrality;
+  const double view_cos = std::cos(0.5 * p.field_of_view);
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -153,6 +154,11 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
     } else {
       weight = boundaryWeight(visible, p.boundary_size, p.boundary);
       boundary_active_[i] = weight > 0 ? 1 : 0;
+    }
+    if (p.boundary_in_view && weight > 0 &&
+        frame.forward.dot(to_centre) < view_cos * to_centre.norm()) {
+      weight = 0.0;  // the centre is in the blind rear cone
+      boundary_active_[i] = 0;
     }
     add(boundaryTermAt(q, to_centre, weight));
     add(altitudeTerm(frame, motion, pos.y() - limits_.ground, limits_.ceiling - pos.y(),

@@ -72,6 +72,15 @@ struct SocialParams {
   /// 2010's weighting); their border threshold is C >= 0.35. Random neighbours give C about
   /// 1/sqrt(k) (0.38 for k = 7) inside a flock, so with 0 every bird is pulled a little.
   double centrality_floor = 0.0;
+  /// A peripheral bird steers toward the centre only while the centre lies inside its field of
+  /// view (within half of `field_of_view` of its body forward axis); a bird at the front of a
+  /// flock, with the centre in its blind rear cone, flies on. Ours, a named option (off: the
+  /// paper's term acts whatever the direction), after Hildenbrandt et al. 2010, whose cohesion
+  /// ignores birds in the rear blind sector.
+  bool boundary_in_view = false;
+  /// The full field-of-view cone [rad] boundary_in_view uses; Scene sets it from [social] fov
+  /// (Appendix A, 290 degrees), the same cone the neighbour search sees through.
+  double field_of_view = 290.0 * 3.14159265358979323846 / 180;
   /// Height above the ground under which a bird pitches up [m]. Ours, as the author's
   /// bound_soften (20 m; docs/design.md, "The author's program").
   double ground_band = 20.0;
