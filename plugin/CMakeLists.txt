@@ -42,6 +42,7 @@ add_library(flock2
   src/io/csv_reader.cpp
   src/run/scene_run.cpp
   src/run/outputs/run_outputs.cpp
+  src/run/outputs/series_row.cpp
   src/run/outputs/series_output.cpp
   src/run/outputs/predator_output.cpp
   src/run/outputs/trajectory_output.cpp

@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "flock2/analysis/field_observables.hpp"
 #include "flock2/scene/scene_loader.hpp"
 
 namespace flock2 {
@@ -118,6 +119,72 @@ TEST_F(SceneRunTest, TheFinalStateMatchesTheGoldenFingerprint) {
   EXPECT_EQ(got, kGoldenFinalState)
       << "final_state.csv fingerprint 0x" << std::hex << got
       << ": the results changed; if on purpose, set kGoldenFinalState and note it in CHANGELOG.md";
+}
+
+// summary.csv without its wall_s column (the only value that depends on the wall clock).
+std::string summaryWithoutWallTime(const fs::path& dir) {
+  std::string text = slurp(dir / "summary.csv");
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+TEST_F(SceneRunTest, ASceneRunSteppedInPiecesWritesTheSameFilesAsRunScene) {
+  const fs::path dir = scratch("pieces");
+  RunOptions options{dir, 2, {}};
+  {
+    SceneRun run(parseScene(kScene, "inline.toml"), options);
+    ASSERT_EQ(run.plannedSteps(), 1200);
+    EXPECT_EQ(run.step(1), 1);
+    EXPECT_EQ(run.step(7), 7);
+    EXPECT_THROW(run.step(run.plannedSteps()), std::out_of_range);  // past the recorded end
+    EXPECT_EQ(run.step(run.plannedSteps() - run.stepsFlown()), 1200 - 8);
+    EXPECT_DOUBLE_EQ(run.time(), 6.0);
+    const RunResult& r = run.finish();
+    EXPECT_FALSE(r.interrupted);
+    EXPECT_EQ(r.steps, 1200);
+    EXPECT_THROW(run.step(1), std::logic_error);
+  }
+  for (const char* file : {"series.csv", "final_state.csv", "trajectory.csv", "scene.toml"})
+    EXPECT_EQ(slurp(dir / file), slurp(one_ / file)) << file;
+  EXPECT_EQ(summaryWithoutWallTime(dir), summaryWithoutWallTime(one_));
+  fs::remove_all(dir);
+}
+
+TEST_F(SceneRunTest, ASceneRunThatRecordsNothingFliesTheSameStatesAndRows) {
+  SceneRun run(loadScene(one_ / "scene.toml"), RunOptions{{}, 3, {}});
+  EXPECT_FALSE(run.recording());
+  run.step(1200);
+  run.step(5);  // nothing recorded, so it may fly past the scene's duration
+  EXPECT_EQ(run.stepsFlown(), 1205);
+  const fs::path dir = scratch("recorded");
+  SceneRun recorded(loadScene(one_ / "scene.toml"), RunOptions{dir, 1, {}});
+  recorded.step(600);
+  SceneRun bare(loadScene(one_ / "scene.toml"), RunOptions{{}, 1, {}});
+  bare.step(600);
+  const FlockSnapshot &a = recorded.state(), &b = bare.state();
+  ASSERT_EQ(a.size(), 500u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]) << i;
+    ASSERT_EQ(a.velocity[i], b.velocity[i]) << i;
+    ASSERT_EQ(a.orientation[i].coeffs(), b.orientation[i].coeffs()) << i;
+    ASSERT_EQ(a.angular_velocity[i], b.angular_velocity[i]) << i;
+  }
+  // The on-demand row is the row series.csv holds for t = 3 s.
+  const std::vector<double> row = bare.seriesRow();
+  EXPECT_EQ(bare.seriesColumnNames(), seriesColumns());
+  std::vector<std::string> header;
+  const auto rows = readCsv(one_ / "series.csv", header);
+  ASSERT_EQ(row.size(), rows[30].size());
+  for (std::size_t c = 0; c < row.size(); ++c)
+    EXPECT_NEAR(row[c], rows[30][c], 1e-9 * std::max(1.0, std::abs(row[c]))) << header[c];
+  EXPECT_EQ(bare.observablesRow().size(), observableColumns().size());
+  recorded.finish();
+  EXPECT_TRUE(recorded.result().interrupted);  // 600 of 1200 steps: no summary.csv
+  EXPECT_FALSE(fs::exists(dir / "summary.csv"));
+  EXPECT_TRUE(fs::exists(dir / "final_state.csv"));
+  fs::remove_all(dir);
 }
 
 TEST_F(SceneRunTest, TheResolvedSceneReproducesTheRun) {

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 
 #include "flock2/analysis/energy.hpp"
@@ -20,10 +21,12 @@ struct RunProgress {
   double wall_seconds = 0;  ///< elapsed wall time [s]
 };
 
-/// Options of runScene().
+/// Options of runScene() and SceneRun.
 struct RunOptions {
-  std::filesystem::path out_dir;  ///< created if missing; outputs are written into it
-  int threads = 1;                ///< flock threads; the outputs do not depend on it
+  /// Created if missing; outputs are written into it. Empty: a SceneRun records nothing (no
+  /// file is written; runScene() then only measures).
+  std::filesystem::path out_dir;
+  int threads = 1;  ///< flock threads; the outputs do not depend on it
   /// Called about once per wall second and at the end (may be empty).
   std::function<void(const RunProgress&)> progress;
   /// Bullet's gDbvtMargin for the run [m] (a process-wide Bullet global, restored afterwards).
@@ -73,6 +76,73 @@ class NonFiniteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+class SceneInstance;
+
+/// A run of a scene that its caller steps: the world, the scene in it and, when
+/// RunOptions::out_dir is set, the outputs runScene() writes, recorded as the steps are flown.
+/// runScene() is a SceneRun flown to the end; flown in pieces (step(n) any number of times) it
+/// writes the same files, byte for byte. Not copyable; one thread at a time.
+class SceneRun {
+ public:
+  /// Builds the world and puts the scene into it; when recording, writes scene.toml, opens the
+  /// outputs and records the spawn (t = 0). Throws what addSceneToWorld() throws, and
+  /// std::runtime_error if the output folder cannot be written.
+  SceneRun(const Scene& scene, const RunOptions& options);
+  /// Closes the outputs as finish() would if it has not been called.
+  ~SceneRun();
+  SceneRun(const SceneRun&) = delete;
+  SceneRun& operator=(const SceneRun&) = delete;
+
+  /// Flies `steps` steps of dt (one substep each) and records them. Stops early, before a step,
+  /// when RunOptions::stop is set. While recording, a run flies at most plannedSteps() in all:
+  /// more throws std::out_of_range naming simulation.duration (nothing is flown); without
+  /// recording it flies as long as it is stepped. Throws NonFiniteError (after flushing every
+  /// output to its last whole row) when a bird's state, force or torque turns non-finite; the
+  /// run cannot be stepped after that, and finish() only closes the files. Throws
+  /// std::logic_error after finish(). Returns the steps flown by this call.
+  long step(long steps = 1);
+  /// Throws what step(steps) would throw before flying anything (finished, stopped on a
+  /// non-finite value, negative, past the recorded end); returns quietly otherwise.
+  void checkStep(long steps) const;
+  /// Steps flown so far.
+  long stepsFlown() const;
+  /// The scene's duration in steps, round(duration / dt); 0 with RunOptions::spawn_only.
+  long plannedSteps() const;
+  /// Simulated time flown [s]: stepsFlown() * dt.
+  double time() const;
+  /// Whether outputs are written (RunOptions::out_dir is set).
+  bool recording() const;
+  /// Ends the run: the outputs written once (final state, summary when all plannedSteps() were
+  /// flown, still), every file closed. RunResult::interrupted is true when fewer steps than
+  /// planned were flown (then summary.csv is not written, as for an interrupted CLI run).
+  /// Idempotent: later calls return the same result.
+  const RunResult& finish();
+  bool finished() const;
+
+  const Scene& scene() const;
+  /// What the scene put into the world: the flock, its perception, obstacles, predators.
+  const SceneInstance& instance() const;
+  const Flock& flock() const;
+  /// Every bird's state now (after the last step flown), read from the bodies once per step.
+  /// The arrays keep their addresses for the life of the run; their values change with the
+  /// next step.
+  const FlockSnapshot& state() const;
+  /// The columns of series.csv for this scene: seriesColumns() then worldSeriesColumns().
+  const std::vector<std::string>& seriesColumnNames() const;
+  /// The series.csv row of the state now (the values a row written now would hold), measured
+  /// on demand; it changes nothing the run records.
+  std::vector<double> seriesRow() const;
+  /// The observables.csv row (observableColumns()) of the flock now, measured on demand with
+  /// the scene's output.cluster_distance and output.min_subflock.
+  std::vector<double> observablesRow() const;
+  /// What the run has measured so far (complete after finish()).
+  const RunResult& result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// The columns of summary.csv (one row per run, written last), in order.
 const std::vector<std::string>& summaryColumns();
 
@@ -97,8 +167,8 @@ const std::vector<std::string>& seriesColumns();
 /// detection_radius; 0 where a band is empty).
 std::vector<std::string> worldSeriesColumns(const Scene& scene);
 
-/// Runs `scene` in a world of its own (dbvt broadphase, sequential solver) at dt for its
-/// duration, one substep per step, writing into options.out_dir:
+/// Runs `scene` in a world of its own (a SceneRun flown to its end) (dbvt broadphase, sequential
+/// solver) at dt for its duration, one substep per step, writing into options.out_dir:
 /// - scene.toml: the resolved scene (every default filled, seed, program version);
 /// - series.csv: seriesColumns() and worldSeriesColumns() every output.series_interval, from t = 0;
 /// - frames/frame_NNNNN.png (if output.render): [render] fps frames per simulated second from

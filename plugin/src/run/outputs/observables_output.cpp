@@ -13,11 +13,8 @@ class ObservablesOutput final : public RunOutput {
  public:
   explicit ObservablesOutput(const RunContext& run)
       : every_(std::max(1L, std::lround(run.scene.output.observables_interval / run.dt))),
-        csv_(run.options.out_dir / "observables.csv", observableColumns()) {
-    field_.link_distance = run.scene.output.cluster_distance;
-    field_.min_subflock = int(run.scene.output.min_subflock);
-    field_.gravity = Vec3(0, -run.scene.world.gravity, 0);
-  }
+        field_(observablesParams(run.scene)),
+        csv_(run.options.out_dir / "observables.csv", observableColumns()) {}
 
   void afterStep(const RunContext& run, long step) override {
     if (step == 0 || step < run.settle_steps || step % every_ != 0) return;
@@ -36,6 +33,14 @@ class ObservablesOutput final : public RunOutput {
 };
 
 }  // namespace
+
+FieldParams observablesParams(const Scene& scene) {
+  FieldParams field;
+  field.link_distance = scene.output.cluster_distance;
+  field.min_subflock = int(scene.output.min_subflock);
+  field.gravity = Vec3(0, -scene.world.gravity, 0);
+  return field;
+}
 
 std::unique_ptr<RunOutput> makeObservablesOutput(const RunContext& run) {
   return std::make_unique<ObservablesOutput>(run);

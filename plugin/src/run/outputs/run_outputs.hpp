@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "../run_output.hpp"
+#include "flock2/analysis/field_observables.hpp"
 
 namespace flock2 {
 
@@ -17,5 +18,9 @@ std::unique_ptr<RunOutput> makeSpectrumOutput(const RunContext& run);     // spe
 std::unique_ptr<RunOutput> makeFramesOutput(const RunContext& run);       // frames/, still.png
 std::unique_ptr<RunOutput> makeFinalStateOutput(const RunContext& run);   // final_state.csv
 std::unique_ptr<RunOutput> makeSummaryOutput(const RunContext& run);      // summary.csv
+
+/// The settings observables.csv measures a scene's flock with: output.cluster_distance,
+/// output.min_subflock and the scene's gravity.
+FieldParams observablesParams(const Scene& scene);
 
 }  // namespace flock2
