@@ -42,6 +42,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(assimp REQUIRED)
+# H5MD trajectories through HDF5's C API (Debian's libhdf5-dev, serial); FindHDF5 test-compiles
+# C, so the C compiler is enabled for it (no source of the project is C).
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_subdirectory(plugin)
 if(FLOCK2_BUILD_TOOLS)

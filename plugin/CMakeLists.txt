@@ -40,6 +40,8 @@ add_library(flock2
   src/analysis/field_reference.cpp
   src/io/csv_writer.cpp
   src/io/csv_reader.cpp
+  src/io/h5md_writer.cpp
+  src/io/h5md_reader.cpp
   src/run/scene_run.cpp
   src/run/outputs/run_outputs.cpp
   src/run/outputs/series_row.cpp
@@ -80,7 +82,7 @@ target_include_directories(flock2 PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(flock2 PUBLIC PkgConfig::BULLET Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE tomlplusplus::tomlplusplus PkgConfig::FFTW3 assimp::assimp PkgConfig::OSMESA
-  PkgConfig::LIBPNG)
+  PkgConfig::LIBPNG HDF5::HDF5)
 target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
 # The public headers use C++20 (std::span, designated initialisers): a usage requirement, so a
 # consumer of the installed package gets it without setting a standard itself.

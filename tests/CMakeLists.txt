@@ -16,6 +16,7 @@ add_executable(flock2_tests
   analysis/energy_test.cpp
   analysis/spectrum_test.cpp
   io/csv_reader_test.cpp
+  io/h5md_test.cpp
   analysis/flock_clusters_test.cpp
   analysis/flock_border_test.cpp
   analysis/flock_spacing_test.cpp
@@ -37,7 +38,7 @@ add_executable(flock2_tests
   fuzz/fuzz_regressions_test.cpp
   fuzz/fuzz_checks.cpp
 )
-target_link_libraries(flock2_tests PRIVATE flock2::flock2 GTest::gtest_main)
+target_link_libraries(flock2_tests PRIVATE flock2::flock2 GTest::gtest_main HDF5::HDF5)
 target_include_directories(flock2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(flock2_tests PRIVATE FLOCK2_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(flock2_tests DISCOVERY_TIMEOUT 60)

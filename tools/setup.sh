@@ -16,6 +16,7 @@ packages=(
   libosmesa6-dev      # OSMesa: off-screen OpenGL 3.3 core on llvmpipe (flock2 render)
   libpng-dev          # libpng: rendered frames as PNG
   ffmpeg              # frames -> MP4 (flock2 render)
+  libhdf5-dev         # HDF5 1.10 (C API), H5MD trajectories (output.trajectory_format)
 )
 # Optional extras a tool asks for (tools/fuzz.sh: clang and its OpenMP runtime).
 read -r -a extra <<<"${FLOCK2_EXTRA_PACKAGES:-}"

@@ -34,6 +34,29 @@ paste -d, "$out/observables.csv" "$a/observables.csv" | awk -F, 'NR > 1 {
       if (d > 1e-6 * s) { print "FAIL: column " k " row " NR ": " x " vs " y; bad = 1 }
     }
   } END { exit bad }' || exit 1
+# The same run with an H5MD trajectory: analyze reads trajectory.h5 and measures the same rows.
+h5="$out-h5md"
+rm -rf "$h5"
+"$flock2" run "$scene" --quiet --out "$h5" --threads 1 --set flock.0.count=300 \
+  flock.0.radius=6 simulation.duration=4 simulation.settle_time=1 output.trajectory_every=10 \
+  output.observables=true output.observables_interval=1 output.trajectory_format='"h5md"' \
+  > "$h5.run" 2>&1 || { echo "FAIL: h5md run"; cat "$h5.run"; exit 1; }
+[ -s "$h5/trajectory.h5" ] && [ ! -e "$h5/trajectory.csv" ] || { echo "FAIL: no trajectory.h5"; ls "$h5"; exit 1; }
+"$flock2" analyze "$h5" --quiet --min-turn 0 > "$h5.analyze" 2>&1 \
+  || { echo "FAIL: analyze h5md"; cat "$h5.analyze"; exit 1; }
+for f in field.md observables.csv correlation.csv kymograph.csv propagation.csv; do
+  [ -s "$h5/analysis/$f" ] || { echo "FAIL: missing $h5/analysis/$f"; cat "$h5.analyze"; exit 1; }
+done
+paste -d, "$out/observables.csv" "$h5/analysis/observables.csv" | awk -F, 'NR > 1 {
+    n = NF / 2
+    for (k = 1; k <= n; ++k) {
+      x = $k; y = $(k + n)
+      if (x == "nan" && y == "nan") continue
+      d = x - y; if (d < 0) d = -d
+      s = x < 0 ? -x : x; if (s < 1) s = 1
+      if (d > 1e-6 * s) { print "FAIL: h5md column " k " row " NR ": " x " vs " y; bad = 1 }
+    }
+  } END { exit bad }' || exit 1
 # Without a trajectory the run's observables.csv makes the table.
 mkdir -p "$out-notraj"
 cp "$out/scene.toml" "$out/observables.csv" "$out/final_state.csv" "$out-notraj/"

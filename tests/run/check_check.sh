@@ -11,7 +11,7 @@ grep -q '^\[simulation\]' "$out.log" || { echo "FAIL: no resolved scene"; exit 1
 grep -q '^#   --set output.trajectory_every=20' "$out.log" || { echo "FAIL: the --set is not in the header"; exit 1; }
 grep -q "^check: $scene is valid: 1,000 birds, 20 s at dt 0.005 s = 4,000 steps" "$out.log" || { echo "FAIL: summary"; cat "$out.log"; exit 1; }
 grep -q "^writes: $out/{scene.toml, series.csv, series.png, summary.csv, final_state.csv, trajectory.csv}" "$out.log" || { echo "FAIL: file list"; cat "$out.log"; exit 1; }
-grep -q "^trajectory.csv: about 38 MB (201 rows of 1,000 birds)" "$out.log" || { echo "FAIL: trajectory size"; cat "$out.log"; exit 1; }
+grep -q "^trajectory.csv: about 38 MB (201 frames of 1,000 birds)" "$out.log" || { echo "FAIL: trajectory size"; cat "$out.log"; exit 1; }
 grep -q "^estimate: about [0-9]* s .* at 2 threads, from [0-9,]* bird-steps/s measured at 1,000 birds, 2 threads" "$out.log" || { echo "FAIL: estimate"; cat "$out.log"; exit 1; }
 [ ! -e "$out" ] || { echo "FAIL: check wrote the run folder"; exit 1; }
 # A bad scene: every problem, exit code 2.

@@ -20,6 +20,7 @@
 #include "flock2/analysis/turn_propagation.hpp"
 #include "flock2/io/csv_reader.hpp"
 #include "flock2/io/csv_writer.hpp"
+#include "flock2/io/h5md_reader.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "plots.hpp"
 
@@ -109,6 +110,27 @@ FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double 
     }
   }
   flush();
+  progress.finish();
+  return tracks;
+}
+
+// The frames of trajectory.h5 (H5MD) with from <= t <= to, as readTrajectory does for the CSV.
+FlockTracks readH5mdTrajectory(const fs::path& file, const PeriodicBox& box, double from, double to,
+                               Progress& progress) {
+  const H5mdReader h5(file);
+  FlockTracks tracks;
+  FlockSnapshot frame;
+  for (std::size_t k = 0; k < h5.frames(); ++k) {
+    const double time = h5.times()[k];
+    if (time < from - 1e-9) continue;
+    if (time > to + 1e-9) break;
+    h5.read(k, frame);
+    tracks.append(
+        time, frame.position, frame.velocity, box,
+        h5.hasAttitude() ? std::span<const Quat>(frame.orientation) : std::span<const Quat>{},
+        h5.hasAttitude() ? std::span<const Vec3>(frame.angular_velocity) : std::span<const Vec3>{});
+    progress.show("analyze: read %zu snapshots (t = %.1f s)", tracks.samples(), time);
+  }
   progress.finish();
   return tracks;
 }
@@ -248,7 +270,10 @@ int runAnalyze(const AnalyzeOptions& o) {
       throw InputError(out.string() + ": cannot create the output folder (" + ec.message() + ")");
 
     // Without a trajectory, the run's own observables.csv (output.observables) is the table.
-    const bool have_trajectory = fs::exists(dir / "trajectory.csv");
+    // trajectory.h5 (output.trajectory_format = "h5md") or trajectory.csv.
+    const fs::path trajectory =
+        fs::exists(dir / "trajectory.h5") ? dir / "trajectory.h5" : dir / "trajectory.csv";
+    const bool have_trajectory = fs::exists(trajectory);
     if (!have_trajectory && fs::exists(dir / "observables.csv")) {
       CsvReader csv(dir / "observables.csv");
       std::map<std::string, std::vector<double>> values;
@@ -270,7 +295,7 @@ int runAnalyze(const AnalyzeOptions& o) {
          << number(values["time_s"].front()) << " to " << number(values["time_s"].back())
          << " s. This run: mean ± s.d. over the rows [min, max].\n\n"
          << fieldTable(values)
-         << "\nNo trajectory.csv (set output.trajectory_every): no C(r) curves, ξ against L fit, "
+         << "\nNo trajectory (set output.trajectory_every): no C(r) curves, ξ against L fit, "
             "turn propagation or kymograph.\n";
       std::ofstream(out / "field.md") << md.str();
       std::printf("analyze: %ld rows of %s -> %s\n%s", rows, (dir / "observables.csv").c_str(),
@@ -282,16 +307,18 @@ int runAnalyze(const AnalyzeOptions& o) {
     FlockTracks tracks;
     Progress progress(o.quiet);
     if (have_trajectory) {
-      tracks = readTrajectory(dir / "trajectory.csv", box, from, to, progress);
+      tracks = trajectory.extension() == ".h5"
+                   ? readH5mdTrajectory(trajectory, box, from, to, progress)
+                   : readTrajectory(trajectory, box, from, to, progress);
     } else if (fs::exists(dir / "final_state.csv")) {
       tracks = readFinalState(dir / "final_state.csv", box, scene.simulation.duration);
       std::printf(
-          "analyze: no trajectory.csv (set output.trajectory_every); one snapshot from "
-          "final_state.csv, no turns or kymograph\n");
+          "analyze: no trajectory.csv or trajectory.h5 (set output.trajectory_every); one "
+          "snapshot from final_state.csv, no turns or kymograph\n");
     }
     if (tracks.samples() == 0) {
       throw InputError(o.run_dir + ": no snapshot between " + number(from) + " and " + number(to) +
-                       " s (trajectory.csv or final_state.csv)");
+                       " s (trajectory.csv, trajectory.h5 or final_state.csv)");
     }
 
     // Which samples get the snapshot observables.

@@ -63,9 +63,14 @@ int runCheck(const CheckOptions& o) {
     files += (files.empty() ? "" : ", ") + f;
   std::printf("writes: %s/{%s}\n", out.string().c_str(), files.c_str());
   if (scene.output.trajectory_every > 0) {
-    // About 190 bytes per bird and row (13 numbers), measured on 5,000-bird trajectories.
+    // Bytes per bird and frame: CSV about 190 (13 numbers), measured on 5,000-bird
+    // trajectories; H5MD (13 doubles, shuffled and deflated) 61, measured at 10,000 birds (README,
+    // "Trajectories in HDF5").
+    const bool h5md = scene.output.trajectory_format == TrajectoryFormat::kH5md;
+    const double per_bird = h5md ? 61.0 : 190.0;
     const double rows = std::floor(double(steps) / double(scene.output.trajectory_every)) + 1;
-    std::printf("trajectory.csv: about %.0f MB (%s rows of %s birds)\n", 190e-6 * rows * birds,
+    std::printf("%s: about %.0f MB (%s frames of %s birds)\n",
+                h5md ? "trajectory.h5" : "trajectory.csv", 1e-6 * per_bird * rows * birds,
                 withCommas(rows).c_str(), withCommas(birds).c_str());
   }
   if (scene.output.render) {

@@ -186,7 +186,8 @@ int main(int argc, char** argv) {
   CLI::App* analyze_cmd = app.add_subcommand(
       "analyze",
       "Field observables of a run (spacing, shape, order, correlations, turn propagation, "
-      "kymograph) beside measurements of real starling flocks");
+      "kymograph) from its trajectory.h5 or trajectory.csv, beside measurements of real "
+      "starling flocks");
   analyze_cmd->add_option("run", analyze.run_dir, "A folder flock2 run wrote")->required();
   analyze_cmd->add_option("--out", analyze.out, "Output folder (default RUN/analysis)");
   analyze_cmd->add_option("--at", analyze.at, "Snapshot times [s] (default: every --every s)")

@@ -11,12 +11,12 @@ namespace fs = std::filesystem;
 // Everything a run or render writes at the top of its folder (scene_run.cpp, run_command.cpp,
 // plots.cpp).
 constexpr const char* kRunFiles[] = {
-    "scene.toml",     "series.csv",      "summary.csv",          "final_state.csv",
-    "trajectory.csv", "observables.csv", "energy.csv",           "energy_birds.csv",
-    "spectrum.csv",   "spectrogram.csv", "events.csv",           "spectrogram.png",
-    "se.png",         "spectrum.gp",     "predators.csv",        "catches.csv",
-    "world.png",      "world.gp",        "series.png",           "series.gp",
-    "still.png",      "video.mp4",       "video.mp4.partial.mp4"};
+    "scene.toml",       "series.csv",    "summary.csv",     "final_state.csv",
+    "trajectory.csv",   "trajectory.h5", "observables.csv", "energy.csv",
+    "energy_birds.csv", "spectrum.csv",  "spectrogram.csv", "events.csv",
+    "spectrogram.png",  "se.png",        "spectrum.gp",     "predators.csv",
+    "catches.csv",      "world.png",     "world.gp",        "series.png",
+    "series.gp",        "still.png",     "video.mp4",       "video.mp4.partial.mp4"};
 
 // What `flock2 analyze` writes into RUN/analysis (analyze_command.cpp).
 constexpr const char* kAnalysisFiles[] = {
@@ -55,7 +55,8 @@ std::vector<std::string> runOutputFiles(const Scene& scene, bool still) {
     if (on) files.insert(files.end(), names.begin(), names.end());
   };
   add(o.final_state, {"final_state.csv"});
-  add(o.trajectory_every > 0, {"trajectory.csv"});
+  add(o.trajectory_every > 0 && o.trajectory_format == TrajectoryFormat::kCsv, {"trajectory.csv"});
+  add(o.trajectory_every > 0 && o.trajectory_format == TrajectoryFormat::kH5md, {"trajectory.h5"});
   add(o.observables, {"observables.csv"});
   add(o.energy, {"energy.csv", "energy_birds.csv"});
   add(o.spectrum, {"spectrum.csv", "spectrogram.csv", "events.csv", "spectrogram.png", "se.png"});

@@ -349,6 +349,10 @@ void outputKeys(V& v, OutputSettings& o) {
            "spectral event: smoothed SE this far above its trend line (1 %, Fig. 8)");
   v.integer("trajectory_every", o.trajectory_every, 0, kMaxCount, "steps",
             "write every bird's state every N steps (0 = never)");
+  v.choice("trajectory_format", o.trajectory_format,
+           "the trajectory's file: \"csv\", trajectory.csv (10 significant digits, about 190 "
+           "bytes per bird and frame), or \"h5md\", trajectory.h5 (HDF5 in the H5MD layout, "
+           "\"Trajectories in HDF5\" above: every digit, about 61 bytes)");
   v.boolean("render", o.render,
             "write frames/frame_NNNNN.png as [render] says (then `flock2 run` makes video.mp4)");
   v.number("cluster_distance", o.cluster_distance, above(0), "m",

@@ -34,6 +34,7 @@ FLOCK2_NAMES(BoundaryWeight, {BoundaryWeight::kCount, "count"},
 FLOCK2_NAMES(BearingFrame, {BearingFrame::kBody, "body"}, {BearingFrame::kMotion, "motion"})
 FLOCK2_NAMES(TargetRule, {TargetRule::kNearest, "nearest"}, {TargetRule::kPeripheral, "peripheral"},
              {TargetRule::kIsolated, "isolated"})
+FLOCK2_NAMES(TrajectoryFormat, {TrajectoryFormat::kCsv, "csv"}, {TrajectoryFormat::kH5md, "h5md"})
 #undef FLOCK2_NAMES
 
 namespace {

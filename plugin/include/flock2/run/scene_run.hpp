@@ -176,8 +176,9 @@ std::vector<std::string> worldSeriesColumns(const Scene& scene);
 /// - predators.csv (with predators): each predator's position, speed and state at every series
 ///   row; catches.csv: one row per catch (time, predator, bird);
 /// - final_state.csv: every bird at the end (if output.final_state);
-/// - trajectory.csv: every bird's position, velocity, orientation quaternion and angular
-///   velocity every output.trajectory_every steps (if > 0);
+/// - trajectory.csv (output.trajectory_format = "csv") or trajectory.h5 ("h5md", the H5MD
+///   layout of io/h5md_writer.hpp): every bird's position, velocity, orientation quaternion and
+///   angular velocity every output.trajectory_every steps (if > 0);
 /// - observables.csv: the field observables of the flock (observableColumns()) every
 ///   output.observables_interval from settle_time on (if output.observables);
 /// - energy.csv, energy_birds.csv: the flock means and each bird's means of the power terms

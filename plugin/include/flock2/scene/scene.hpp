@@ -25,6 +25,11 @@ enum class SceneModel {
   kFlock2,    ///< "flock2": the paper's orientation-based model
   kReynolds,  ///< "reynolds": the force-based baseline (section 3.1)
 };
+/// [output] trajectory_format: how the trajectory is written.
+enum class TrajectoryFormat {
+  kCsv,   ///< "csv": trajectory.csv, one row per bird and frame, 10 significant digits
+  kH5md,  ///< "h5md": trajectory.h5, HDF5 in the H5MD layout, doubles, compressed
+};
 /// [simulation] steering of the Flock2 model.
 enum class SceneSteering {
   kTorque,     ///< "torque": this project's model, forces and a torque (the default)
@@ -149,7 +154,9 @@ struct OutputSettings {
   std::int64_t spectrum_hop = 8;       ///< samples between transforms (see SpectrumParams::hop)
   double event_threshold = 0.01;  ///< spectral events: SE this far above its trend (1 %, Fig. 8)
   std::int64_t trajectory_every = 0;  ///< write every bird's state every N steps (0 = never)
-  bool render = false;                ///< write frames/ (PNG) as [render] says
+  /// The trajectory's file: trajectory.csv or trajectory.h5 (io/h5md_writer.hpp).
+  TrajectoryFormat trajectory_format = TrajectoryFormat::kCsv;
+  bool render = false;  ///< write frames/ (PNG) as [render] says
   /// Birds this close [m] are linked into one cluster. Ours: 5 m, half the visual radius R and
   /// about twice the 2-3 m nearest-neighbour spacing these flocks settle at.
   double cluster_distance = 5.0;

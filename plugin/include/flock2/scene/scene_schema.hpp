@@ -33,6 +33,7 @@ std::span<const NamedValue<BoundaryCentroid>> names(BoundaryCentroid);
 std::span<const NamedValue<BoundaryWeight>> names(BoundaryWeight);
 std::span<const NamedValue<BearingFrame>> names(BearingFrame);
 std::span<const NamedValue<TargetRule>> names(TargetRule);
+std::span<const NamedValue<TrajectoryFormat>> names(TrajectoryFormat);
 
 /// The scene file's name of an enum value ("flock2" for SceneModel::kFlock2).
 template <class E>

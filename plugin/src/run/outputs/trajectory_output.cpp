@@ -1,14 +1,17 @@
-// trajectory.csv: every bird's position, velocity, orientation and angular velocity every
-// output.trajectory_every steps from step 0.
+// trajectory.csv or trajectory.h5 (output.trajectory_format): every bird's position, velocity,
+// orientation and angular velocity every output.trajectory_every steps from step 0.
 #include "flock2/io/csv_writer.hpp"
+#include "flock2/io/h5md_writer.hpp"
+#include "flock2/scene/scene_loader.hpp"
+#include "flock2/version.hpp"
 #include "run_outputs.hpp"
 
 namespace flock2 {
 namespace {
 
-class TrajectoryOutput final : public RunOutput {
+class CsvTrajectoryOutput final : public RunOutput {
  public:
-  explicit TrajectoryOutput(const RunContext& run)
+  explicit CsvTrajectoryOutput(const RunContext& run)
       : every_(run.scene.output.trajectory_every),
         csv_(run.options.out_dir / "trajectory.csv",
              {"step", "time_s", "bird", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "qw",
@@ -34,10 +37,43 @@ class TrajectoryOutput final : public RunOutput {
   CsvWriter csv_;
 };
 
+// What the H5MD file says of the scene: its box (periodic in x and z when the world wraps), each
+// bird's [[flock]] entry, the resolved scene and this program's version.
+H5mdInfo h5mdInfo(const Scene& scene) {
+  H5mdInfo info;
+  info.creator_version = std::string(kVersion) + " (commit " + commitId() + ")";
+  info.box.edges = scene.world.max - scene.world.min;
+  info.box.periodic = {scene.world.wrap, false, scene.world.wrap};
+  for (std::size_t k = 0; k < scene.flocks.size(); ++k)
+    info.species.insert(info.species.end(), std::size_t(scene.flocks[k].count), std::int32_t(k));
+  info.parameters = resolvedSceneToml(scene);
+  return info;
+}
+
+class H5mdTrajectoryOutput final : public RunOutput {
+ public:
+  explicit H5mdTrajectoryOutput(const RunContext& run)
+      : every_(run.scene.output.trajectory_every),
+        h5_(run.options.out_dir / "trajectory.h5", std::size_t(run.scene.birdCount()),
+            h5mdInfo(run.scene)) {}
+
+  void afterStep(const RunContext& run, long step) override {
+    if (step % every_ != 0) return;
+    h5_.frame(step, step * run.dt, run.state(step));  // flushed: whole frames on disk
+  }
+  void finish(const RunContext&) override { h5_.close(); }
+
+ private:
+  long every_;
+  H5mdWriter h5_;
+};
+
 }  // namespace
 
 std::unique_ptr<RunOutput> makeTrajectoryOutput(const RunContext& run) {
-  return std::make_unique<TrajectoryOutput>(run);
+  if (run.scene.output.trajectory_format == TrajectoryFormat::kH5md)
+    return std::make_unique<H5mdTrajectoryOutput>(run);
+  return std::make_unique<CsvTrajectoryOutput>(run);
 }
 
 }  // namespace flock2
