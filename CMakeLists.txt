@@ -47,9 +47,19 @@ find_package(assimp REQUIRED)
 enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
+option(FLOCK2_PYTHON "Build the Python module flock2 (pybind11; python/)" ON)
+if(FLOCK2_PYTHON AND (FLOCK2_SANITIZE OR FLOCK2_FUZZ))
+  # An instrumented extension module cannot be loaded into an uninstrumented python3.
+  message(STATUS "flock2: the Python module is not built with FLOCK2_SANITIZE or FLOCK2_FUZZ")
+  set(FLOCK2_PYTHON OFF)
+endif()
+
 add_subdirectory(plugin)
-if(FLOCK2_BUILD_TOOLS)
-  add_subdirectory(tools)
+if(FLOCK2_BUILD_TOOLS OR FLOCK2_PYTHON)
+  add_subdirectory(tools)  # the command line; the run-folder library the Python module uses too
+endif()
+if(FLOCK2_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FLOCK2_BUILD_TESTS)
   enable_testing()

@@ -66,9 +66,17 @@ flock2_cli_test(cli.demo 0 ".*bank" ${FLOCK2} demo --duration 3)
 # configure, build and run tests/package/consumer against it. (Not in the sanitizer build: the
 # consumer would need the sanitizer runtime too.)
 if(NOT FLOCK2_SANITIZE)
-flock2_cli_test(package.find_package 0 ".*consumer: 1 bird" ${CMAKE_COMMAND}
+if(FLOCK2_PYTHON)
+  set(package_python -DPYTHON=${FLOCK2_PYTHON_EXECUTABLE} -DPYTHON_DIR=${FLOCK2_PYTHON_INSTALL_DIR})
+  set(package_regex ".*consumer: 1 bird.*python: 3 birds at t = 0.05 s")
+else()
+  set(package_python "")
+  set(package_regex ".*consumer: 1 bird")
+endif()
+flock2_cli_test(package.find_package 0 "${package_regex}" ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
-  -DWORK_DIR=${OUT}/package-check -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
+  -DWORK_DIR=${OUT}/package-check ${package_python}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 endif()
 
 # The example program flies scenes/quick.toml in a world of its own.
@@ -166,4 +174,35 @@ if(FLOCK2_SANITIZE)
     $<TARGET_FILE:report_canary> undefined)
   flock2_cli_test(sanitize.address_report_fails "[^0][^:]*" ".*heap-buffer-overflow"
     $<TARGET_FILE:report_canary> address)
+endif()
+
+# The Python module: pytest (Debian's python3-pytest) on tests/python/, one ctest test per file,
+# with the module from the build tree; and the two examples of tools/examples/python/, writing
+# into the build folder.
+if(FLOCK2_PYTHON)
+  set(FLOCK2_PYTHON_ENV
+    "PYTHONPATH=${FLOCK2_PYTHON_BUILD_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+    "FLOCK2_CLI=$<TARGET_FILE:flock2-cli>" "FLOCK2_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "MPLBACKEND=Agg")
+  foreach(name scene simulation run trajectory analysis)
+    add_test(NAME python.${name}
+      COMMAND ${FLOCK2_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              --basetemp=${OUT}/pytest-${name}
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${FLOCK2_PYTHON_ENV}")
+  endforeach()
+  add_test(NAME example.python_quickstart
+    COMMAND ${FLOCK2_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/examples/python/quickstart.py
+            --out ${OUT}/example-quickstart
+    WORKING_DIRECTORY ${OUT})
+  add_test(NAME example.python_h5md
+    COMMAND ${FLOCK2_PYTHON_EXECUTABLE}
+            ${PROJECT_SOURCE_DIR}/tools/examples/python/h5md_own_quantity.py
+            --out ${OUT}/example-h5md
+    WORKING_DIRECTORY ${OUT})
+  set_tests_properties(example.python_quickstart PROPERTIES ENVIRONMENT "${FLOCK2_PYTHON_ENV}"
+    PASS_REGULAR_EXPRESSION "quickstart: 1000 birds for 5.0 s")
+  set_tests_properties(example.python_h5md PROPERTIES ENVIRONMENT "${FLOCK2_PYTHON_ENV}"
+    PASS_REGULAR_EXPRESSION "h5md: 21 frames of 1000 birds")
 endif()

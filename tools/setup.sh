@@ -17,6 +17,12 @@ packages=(
   libpng-dev          # libpng: rendered frames as PNG
   ffmpeg              # frames -> MP4 (flock2 render)
   libhdf5-dev         # HDF5 1.10 (C API), H5MD trajectories (output.trajectory_format)
+  python3-dev         # Python 3.11 headers, the Python module flock2
+  pybind11-dev        # pybind11, the Python module's bindings
+  python3-numpy       # NumPy, the module's arrays
+  python3-pytest      # pytest, the Python tests (run by ctest)
+  python3-h5py        # h5py, the tests and example that read H5MD trajectories
+  python3-matplotlib  # matplotlib, the Python quickstart's figures
 )
 # Optional extras a tool asks for (tools/fuzz.sh: clang and its OpenMP runtime).
 read -r -a extra <<<"${FLOCK2_EXTRA_PACKAGES:-}"

@@ -13,7 +13,7 @@
 #include "cli_checks.hpp"
 #include "flock2/run/scene_run.hpp"
 #include "flock2/scene/scene_loader.hpp"
-#include "plots.hpp"
+#include "run_folder.hpp"
 #include "run_outputs.hpp"
 
 namespace flock2::cli {
@@ -22,28 +22,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) {
   g_stop.store(true);
-}
-
-// frames/ -> video.mp4 with ffmpeg (H.264, yuv420p, so every player shows it), if installed.
-void makeVideo(const std::filesystem::path& dir, double fps) {
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-    std::printf(
-        "video: ffmpeg is not installed; the frames are in %s/frames (tools/setup.sh "
-        "installs ffmpeg)\n",
-        dir.string().c_str());
-    return;
-  }
-  char command[2048];
-  std::snprintf(command, sizeof command,
-                "ffmpeg -y -loglevel error -framerate %.6g -i '%s/frames/frame_%%05d.png' "
-                "-c:v libx264 -pix_fmt yuv420p -crf 20 -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' "
-                "'%s/video.mp4.partial.mp4' && mv '%s/video.mp4.partial.mp4' '%s/video.mp4'",
-                fps, dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
-  if (std::system(command) == 0) {
-    std::printf("video: %s\n", (dir / "video.mp4").string().c_str());
-  } else {
-    std::fprintf(stderr, "warning: ffmpeg failed; the frames are in %s/frames\n", dir.c_str());
-  }
 }
 
 }  // namespace
@@ -203,7 +181,6 @@ int runCommand(const RunCommandOptions& o) {
           scene.simulation.settle_time, r.spectral_events, 100 * scene.output.event_threshold,
           r.event_energy, r.low_band_energy, r.high_band_energy,
           100 * r.analysis_seconds / r.wall_seconds);
-      plotSpectrum(run.out_dir, o.scene, r.trend_slope, r.trend_intercept);
     }
     if (r.frames > 0 || run.still) {
       std::printf("render: %ld frame%s at %lldx%lld in %.1f s (%.1f ms per frame)\n",
@@ -213,7 +190,6 @@ int runCommand(const RunCommandOptions& o) {
                   1000 * r.render_seconds / double(r.frames + (run.still ? 1 : 0)));
     }
     if (run.still) std::printf("still: %s\n", (run.out_dir / "still.png").string().c_str());
-    if (r.frames > 0) makeVideo(run.out_dir, scene.render.fps);
     const bool obstacles = !scene.obstacles.empty(), predators = !scene.predators.empty();
     if (obstacles) {
       std::printf("obstacles: %ld collisions (new bird-obstacle contacts), %ld ground contacts\n",
@@ -224,21 +200,11 @@ int runCommand(const RunCommandOptions& o) {
       std::printf("predators: %ld catches from %ld strikes (%.2f catches per minute)\n", r.catches,
                   r.strikes, minutes > 0 ? r.catches / minutes : 0.0);
     }
-    if (obstacles || predators) {
-      std::vector<std::string> columns = seriesColumns();
-      const auto world = worldSeriesColumns(scene);
-      columns.insert(columns.end(), world.begin(), world.end());
-      plotWorld(run.out_dir, o.scene, obstacles, predators, [&](const std::string& name) {
-        return int(std::find(columns.begin(), columns.end(), name) - columns.begin()) + 1;
-      });
-    }
-    const bool series_png = plotSeries(run.out_dir, o.scene);
+    // The figures and the video (the same as flock2.run() in Python leaves).
+    const RunFolderFiles folder = finishRunFolder(scene, o.scene, run.out_dir, r, run.still);
+    const bool series_png = folder.series_png;
     std::string listed;
-    for (const std::string& f : runOutputFiles(scene, run.still)) {
-      if (f == "series.png" && !series_png) continue;
-      if (f == "video.mp4" && !std::filesystem::exists(run.out_dir / f)) continue;
-      listed += (listed.empty() ? "" : ", ") + f;
-    }
+    for (const std::string& f : folder.files) listed += (listed.empty() ? "" : ", ") + f;
     std::printf("outputs: %s/{%s}\n", run.out_dir.string().c_str(), listed.c_str());
     // What to look at next.
     const std::string d = run.out_dir.string();
