@@ -106,6 +106,17 @@ py::dict resultDict(const RunResult& r) {
   return d;
 }
 
+// A property returning a read-only (N, 3) view of one per-bird Vec3 array of the state, valid
+// until the next step.
+static auto vec3View(std::vector<Vec3> FlockSnapshot::*member) {
+  return [member](py::object self) {
+    Simulation& s = self.cast<Simulation&>();
+    Simulation::Use use(s);
+    const std::vector<Vec3>& v = s.run().state().*member;
+    return readOnlyView(v.data()->data(), v.size(), 3, sizeof(Vec3), self);
+  };
+}
+
 void bindSimulation(py::module_& m) {
   using S = Simulation;
   py::class_<S>(m, "Simulation", "A scene flown step by step (flock2.Simulation documents it).")
@@ -157,30 +168,9 @@ void bindSimulation(py::module_& m) {
                                S::Use use(s);
                                return s.run().scene();
                              })
-      .def_property_readonly("positions",
-                             [](py::object self) {
-                               S& s = self.cast<S&>();
-                               S::Use use(s);
-                               const FlockSnapshot& st = s.run().state();
-                               return readOnlyView(st.position.data()->data(), st.size(), 3,
-                                                   sizeof(Vec3), self);
-                             })
-      .def_property_readonly("velocities",
-                             [](py::object self) {
-                               S& s = self.cast<S&>();
-                               S::Use use(s);
-                               const FlockSnapshot& st = s.run().state();
-                               return readOnlyView(st.velocity.data()->data(), st.size(), 3,
-                                                   sizeof(Vec3), self);
-                             })
-      .def_property_readonly("angular_velocities",
-                             [](py::object self) {
-                               S& s = self.cast<S&>();
-                               S::Use use(s);
-                               const FlockSnapshot& st = s.run().state();
-                               return readOnlyView(st.angular_velocity.data()->data(), st.size(), 3,
-                                                   sizeof(Vec3), self);
-                             })
+      .def_property_readonly("positions", vec3View(&FlockSnapshot::position))
+      .def_property_readonly("velocities", vec3View(&FlockSnapshot::velocity))
+      .def_property_readonly("angular_velocities", vec3View(&FlockSnapshot::angular_velocity))
       .def_property_readonly("orientations",
                              [](S& s) {
                                S::Use use(s);

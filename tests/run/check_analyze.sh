@@ -22,18 +22,22 @@ grep -q "| polarization | 0.96" "$a/field.md" || { echo "FAIL: table"; cat "$a/f
 # 4 snapshots (1..4 s) both ways, 300 birds in each propagation row set.
 [ "$(wc -l < "$a/observables.csv")" -eq 5 ] || { echo "FAIL: analyze rows"; exit 1; }
 [ "$(wc -l < "$out/observables.csv")" -eq 5 ] || { echo "FAIL: run rows"; exit 1; }
-# The run's rows and the rows measured from the trajectory agree (the trajectory keeps 10
-# significant digits, so to 1e-6 relative).
-paste -d, "$out/observables.csv" "$a/observables.csv" | awk -F, 'NR > 1 {
+# same_rows LABEL A B: the rows of two observables.csv agree to 1e-6 relative (a trajectory keeps
+# 10 significant digits), nan where both are nan.
+same_rows() {
+  paste -d, "$2" "$3" | awk -F, -v label="$1" 'NR > 1 {
     n = NF / 2
     for (k = 1; k <= n; ++k) {
       x = $k; y = $(k + n)
       if (x == "nan" && y == "nan") continue
       d = x - y; if (d < 0) d = -d
       s = x < 0 ? -x : x; if (s < 1) s = 1
-      if (d > 1e-6 * s) { print "FAIL: column " k " row " NR ": " x " vs " y; bad = 1 }
+      if (d > 1e-6 * s) { print "FAIL: " label "column " k " row " NR ": " x " vs " y; bad = 1 }
     }
-  } END { exit bad }' || exit 1
+  } END { exit bad }'
+}
+# The run's rows and the rows measured from the trajectory agree.
+same_rows "" "$out/observables.csv" "$a/observables.csv" || exit 1
 # The same run with an H5MD trajectory: analyze reads trajectory.h5 and measures the same rows.
 h5="$out-h5md"
 rm -rf "$h5"
@@ -47,16 +51,7 @@ rm -rf "$h5"
 for f in field.md observables.csv correlation.csv kymograph.csv propagation.csv; do
   [ -s "$h5/analysis/$f" ] || { echo "FAIL: missing $h5/analysis/$f"; cat "$h5.analyze"; exit 1; }
 done
-paste -d, "$out/observables.csv" "$h5/analysis/observables.csv" | awk -F, 'NR > 1 {
-    n = NF / 2
-    for (k = 1; k <= n; ++k) {
-      x = $k; y = $(k + n)
-      if (x == "nan" && y == "nan") continue
-      d = x - y; if (d < 0) d = -d
-      s = x < 0 ? -x : x; if (s < 1) s = 1
-      if (d > 1e-6 * s) { print "FAIL: h5md column " k " row " NR ": " x " vs " y; bad = 1 }
-    }
-  } END { exit bad }' || exit 1
+same_rows "h5md " "$out/observables.csv" "$h5/analysis/observables.csv" || exit 1
 # Without a trajectory the run's observables.csv makes the table.
 mkdir -p "$out-notraj"
 cp "$out/scene.toml" "$out/observables.csv" "$out/final_state.csv" "$out-notraj/"
