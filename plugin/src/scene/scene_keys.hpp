@@ -175,6 +175,9 @@ void socialKeys(V& v, Scene& s) {
   v.number("pitch_decay_time", p.integrator.pitch_decay_time, above(0), "s",
            "integrating: the pitch target decays toward level with this time constant (the "
            "author's x0.95 per 5 ms step)");
+  v.number("heading_decay_time", p.integrator.heading_decay_time, atLeast(0), "s",
+           "integrating: the heading target decays toward the heading with this time constant, "
+           "which damps the alignment loop; 0 = never (the author's program; ours)");
   v.angle("max_heading_error", s.max_heading_error_deg, {0, 180, false, true},
           "integrating: the heading target stays within this of the heading, so it cannot wind "
           "up (ours)");

@@ -10,8 +10,12 @@ TurnDemand integrateTargets(TargetState& s, const BodyFrame& frame, const Vec3& 
   const double heading = headingOf(motion);
   if (std::isnan(s.heading)) s.heading = heading;
   const double scale = dt / p.target_step;
-  const double error = std::clamp(wrapAngle(s.heading + scale * increment.yaw - heading),
-                                  -p.max_heading_error, p.max_heading_error);
+  // Without a heading leak, exactly the author's sum (kept bit for bit).
+  const double lead = p.heading_decay_time > 0
+                          ? wrapAngle(s.heading - heading) * std::exp(-dt / p.heading_decay_time) +
+                                scale * increment.yaw
+                          : wrapAngle(s.heading + scale * increment.yaw - heading);
+  const double error = std::clamp(lead, -p.max_heading_error, p.max_heading_error);
   s.heading = wrapAngle(heading + error);
   s.pitch = std::clamp(s.pitch * std::exp(-dt / p.pitch_decay_time) + scale * increment.pitch,
                        p.pitch_min, p.pitch_max);

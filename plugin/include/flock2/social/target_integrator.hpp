@@ -29,6 +29,12 @@ struct TargetIntegratorParams {
   /// Time constant of the pitch target's decay toward level [s]. The author's pitch_decay 0.95
   /// per 5 ms step: -0.005 / ln 0.95 = 0.0975 s.
   double pitch_decay_time = 0.0975;
+  /// Time constant of the heading target's decay toward the bird's heading [s]; 0 = none (the
+  /// author's program: the heading target never decays). Ours, a named option: a leak damps the
+  /// alignment loop, zeta = (1/heading_decay_time + 1/k_r) / (2 sqrt(k_align / (target_step
+  /// k_r))), without slowing the increments as a longer target_step does; a constant increment c
+  /// then holds the target c (dt / target_step) / (1 - exp(-dt / heading_decay_time)) ahead.
+  double heading_decay_time = 0.0;
   /// The heading target is kept within this of the bird's heading [rad], so a demand the body
   /// cannot follow does not wind up (ours: 90 degrees; the author's kinematic turn never lags
   /// far enough to need it).
@@ -46,7 +52,8 @@ struct TargetState {
 
 /// One substep of the integrating reading for a bird flying along `motion` (unit) with body
 /// `frame`: adds `increment` (T, scaled by dt / target_step) to `state`, decays and limits the
-/// pitch target, holds the heading target within max_heading_error, and returns the demand: the
+/// pitch target (and the heading target, if heading_decay_time > 0), holds the heading target
+/// within max_heading_error, and returns the demand: the
 /// heading error as a rotation about the vertical, plus the pitch target about the body side.
 /// The attitude controller adds its levelling demand -level_gain * gamma / k_r, so with
 /// level_gain 1 the path pitches at (pitch target - gamma) / k_r.
