@@ -226,6 +226,32 @@ TEST(Flock2Perception, InTheMotionFrameTheAngleOfAttackIsNotABearing) {
   EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
 }
 
+TEST(Flock2Perception, TheFlowFrameTakesOutTheAngleOfAttackAndKeepsTheRoll) {
+  // Bird 0 flies along +x, its body nose-up by alpha and then banked by phi about the flow; its
+  // neighbour flies parallel, 3 m ahead and 3 m above.
+  Fixture f({Vec3(0, 50, 0), Vec3(3, 53, 0)});
+  const double alpha = 0.05, phi = 0.4;
+  f.snapshot.orientation[0] = Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())) *
+                              Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ()));
+  f.neighbours.count[0] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  f.params.bearing_frame = BearingFrame::kFlow;
+  // The parallel velocity lies along the flow: no alignment demand, the alpha is gone.
+  f.params.align = 0.6;
+  EXPECT_NEAR(f.demandOfBird0().pitch, 0.0, 1e-12);
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
+  // The offset (3, 3, 0) seen from the flow rolled by phi: (3, 3 cos phi, -3 sin phi).
+  f.params.align = 0.0;
+  f.params.cohesion = 1.0;
+  const TurnDemand flow = f.demandOfBird0();
+  EXPECT_NEAR(flow.yaw, std::atan2(-3 * std::sin(phi), 3.0), 1e-12);
+  EXPECT_NEAR(flow.pitch, std::asin(3 * std::cos(phi) / std::sqrt(18.0)), 1e-12);
+  // Wings level (the motion frame) the same neighbour is straight up the path: pitch only.
+  f.params.bearing_frame = BearingFrame::kMotion;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
+  EXPECT_NEAR(f.demandOfBird0().pitch, std::numbers::pi / 4, 1e-12);
+}
+
 // A chain term that asks every bird for a constant right turn [rad].
 class ConstantTurn final : public TurnDemandTerm {
  public:

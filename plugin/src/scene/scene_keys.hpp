@@ -147,8 +147,9 @@ void socialKeys(V& v, Scene& s) {
            "the mean unit vector to the k nearest visible birds (ours, after Hildenbrandt et al. "
            "2010)");
   v.choice("bearing_frame", p.bearing_frame,
-           "where the terms measure bearings from: the body axes, or the direction of motion "
-           "with wings level (ours: removes the angle of attack from the pitch bearings)");
+           "where the terms measure bearings from: the body axes, the direction of motion with "
+           "wings level, or the body axes turned onto the direction of motion, roll kept "
+           "(\"flow\"; ours: both remove the angle of attack from the pitch bearings)");
   v.boolean("boundary_in_view", p.boundary_in_view,
             "the boundary term acts only while the centre it steers to lies inside the bird's "
             "field of view (fov); a bird at the front of a flock flies on (ours, after "

@@ -31,7 +31,8 @@ FLOCK2_NAMES(BoundaryCentroid, {BoundaryCentroid::kFlock, "flock"},
              {BoundaryCentroid::kVisible, "visible"}, {BoundaryCentroid::kNeighbours, "neighbours"})
 FLOCK2_NAMES(BoundaryWeight, {BoundaryWeight::kCount, "count"},
              {BoundaryWeight::kCentrality, "centrality"})
-FLOCK2_NAMES(BearingFrame, {BearingFrame::kBody, "body"}, {BearingFrame::kMotion, "motion"})
+FLOCK2_NAMES(BearingFrame, {BearingFrame::kBody, "body"}, {BearingFrame::kMotion, "motion"},
+              {BearingFrame::kFlow, "flow"})
 FLOCK2_NAMES(TargetRule, {TargetRule::kNearest, "nearest"}, {TargetRule::kPeripheral, "peripheral"},
              {TargetRule::kIsolated, "isolated"})
 FLOCK2_NAMES(TrajectoryFormat, {TrajectoryFormat::kCsv, "csv"}, {TrajectoryFormat::kH5md, "h5md"})

@@ -113,6 +113,8 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
     // The frame the bearings are measured in (SocialParams::bearing_frame).
     const Quat q = p.bearing_frame == BearingFrame::kMotion
                        ? levelOrientationOr(motion, s.orientation[i])
+                   : p.bearing_frame == BearingFrame::kFlow
+                       ? Quat(Quat::FromTwoVectors(frame.forward, motion) * s.orientation[i])
                        : s.orientation[i];
     TurnDemand sum;
     auto add = [&sum](const TurnDemand& t) {

@@ -22,6 +22,10 @@ enum class BoundaryCentroid {
 enum class BearingFrame {
   kBody,    ///< its body axes (forward F, up U): pitch bearings include the angle of attack
   kMotion,  ///< its direction of motion, wings level: yaw about the vertical, pitch from the path
+  /// its body axes turned the shortest way (about the body side when there is no sideslip) until
+  /// forward lies along the direction of motion: the body's roll kept, the angle of attack taken
+  /// out of the pitch bearings
+  kFlow,
 };
 
 /// How strongly a bird counts as peripheral (SocialParams::boundary_weight).
