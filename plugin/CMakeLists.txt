@@ -43,6 +43,7 @@ add_library(flock2
   src/io/h5md_writer.cpp
   src/io/h5md_reader.cpp
   src/run/scene_run.cpp
+  src/run/checkpoint.cpp
   src/run/outputs/run_outputs.cpp
   src/run/outputs/series_row.cpp
   src/run/outputs/series_output.cpp
@@ -57,6 +58,7 @@ add_library(flock2
   src/bullet/broadphase_neighbours.cpp
   src/bullet/tick_hook.cpp
   src/bullet/flock.cpp
+  src/bullet/world_state.cpp
   src/bullet/parallel_world.cpp
   src/bullet/turn_demand_source.cpp
   src/bullet/demand_chain.cpp

@@ -30,6 +30,8 @@ add_executable(flock2_tests
   bullet/broadphase_neighbours_test.cpp
   bullet/flock_test.cpp
   bullet/parallel_world_test.cpp
+  bullet/world_state_test.cpp
+  run/checkpoint_test.cpp
   bullet/tick_hook_test.cpp
   world/triangle_mesh_test.cpp
   world/obstacle_field_test.cpp
@@ -123,6 +125,10 @@ foreach(case
     "render_size|error: --size 20000x100: \\[render\\] width: expected an integer in \\[16, [0-9]+\\] pixels, got 20000|render;scenes/quick.toml;--size;20000x100"
     "scene_after_set|error: --set took \"scenes/quick.toml\" as an override \\(it has no '='\\), so no scene was given. put the scene file before --set|run;--set;social.boundary=0.4;scenes/quick.toml"
     "check_bad_scene|error: |check;scenes/quick.toml;--set;social.fov=400"
+    "checkpoint_not_whole_steps|error: .*checkpoint_every: must be a whole number of steps \\(dt 0.005 s\\): use 0.005 or 0.01|run;scenes/quick.toml;--set;output.checkpoint_every=0.0071"
+    "checkpoint_h5md|error: .*checkpoint_every: does not work with an HDF5 trajectory yet|run;scenes/quick.toml;--set;output.checkpoint_every=1;output.trajectory_every=10;output.trajectory_format=\"h5md\""
+    "resume_with_scene|error: --resume out continues the run in that folder with its own scene.toml. leave out the scene, --set, --seed and --out|run;scenes/quick.toml;--resume;out"
+    "resume_not_a_run|error: --resume scenes: not a run folder \\(no scene.toml\\)|run;--resume;scenes"
     "delay_not_whole_substeps|error: --set social.perception_delay: \\[social\\] perception_delay: must be a whole number of substeps \\(dt 0.005 s\\): use 0.075 or 0.08|run;scenes/quick.toml;--set;social.perception_delay=0.076")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -144,6 +150,12 @@ flock2_cli_test(cli.check 0 ".*check complete"
 # SIGINT / SIGTERM mid-run: exit non-zero with a message, every file closed and parseable.
 flock2_cli_test(cli.interrupted_run 0 ".*interrupt outputs complete"
   ${RUN}/check_interrupt.sh ${FLOCK2} ${PROJECT_SOURCE_DIR}/scenes/quick.toml ${OUT}/interrupted)
+
+# Checkpoint and restart: SIGTERM writes a checkpoint, --resume continues byte for byte, a
+# foreign checkpoint is refused.
+flock2_cli_test(cli.checkpoint_resume 0 ".*checkpoint resume complete"
+  ${RUN}/check_checkpoint.sh ${FLOCK2} ${CMAKE_CURRENT_SOURCE_DIR}/run/checkpoint.toml
+  ${OUT}/checkpoint)
 
 # flock2 sweep: runs every variant, and after losing some, reruns only those.
 flock2_cli_test(cli.sweep_resume 0 ".*sweep resume complete"

@@ -16,6 +16,7 @@
 
 #include "flock2/analysis/field_observables.hpp"
 #include "flock2/scene/scene_loader.hpp"
+#include "run/run_files.hpp"
 
 namespace flock2 {
 namespace {
@@ -43,20 +44,8 @@ size = [40.0, 20.0, 40.0]
 heading_spread = 360.0
 )";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A fresh folder per process: ctest runs the tests of this file in parallel processes.
-fs::path scratch(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("flock2-test-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(p);
-  return p;
-}
+using test::scratch;
+using test::slurp;
 
 std::vector<std::vector<double>> readCsv(const fs::path& p, std::vector<std::string>& header) {
   std::ifstream in(p);
@@ -123,11 +112,7 @@ TEST_F(SceneRunTest, TheFinalStateMatchesTheGoldenFingerprint) {
 
 // summary.csv without its wall_s column (the only value that depends on the wall clock).
 std::string summaryWithoutWallTime(const fs::path& dir) {
-  std::string text = slurp(dir / "summary.csv");
-  std::string out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
+  return test::withoutLastColumn(slurp(dir / "summary.csv"));
 }
 
 TEST_F(SceneRunTest, ASceneRunSteppedInPiecesWritesTheSameFilesAsRunScene) {

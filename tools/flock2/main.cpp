@@ -61,6 +61,13 @@ int main(int argc, char** argv) {
                                          "Run a scene headless and write its time series, "
                                          "final state and resolved scene");
   addRunOptions(run_cmd, run);
+  run_cmd->add_option("--resume", run.resume,
+                      "Continue the run in this folder from its latest checkpoint (checkpoint.bin) "
+                      "and append to its outputs; give no scene, --set, --seed or --out");
+  run_cmd
+      ->add_option("--until", run.until,
+                   "Stop at this simulated time [s] with a checkpoint (continue with --resume)")
+      ->check(flock2::cli::positiveNumber());
 
   flock2::cli::BenchOptions bench;
   flock2::cli::RunCommandOptions render;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -27,7 +28,28 @@ extern "C" void onSignal(int) {
 }  // namespace
 
 int runCommand(const RunCommandOptions& o) {
-  if (sceneTakenBySet(o.render ? "render" : "run", o.scene, o.sets)) return 2;
+  const bool resume = !o.resume.empty();
+  if (resume && (!o.scene.empty() || !o.sets.empty() || o.seed >= 0 || !o.out.empty())) {
+    std::fprintf(stderr,
+                 "error: --resume %s continues the run in that folder with its own scene.toml; "
+                 "leave out the scene, --set, --seed and --out\n",
+                 o.resume.c_str());
+    return 2;
+  }
+  const std::string scene_path =
+      resume ? (std::filesystem::path(o.resume) / "scene.toml").string() : o.scene;
+  if (resume && !std::filesystem::exists(scene_path)) {
+    std::fprintf(stderr, "error: --resume %s: not a run folder (no scene.toml)\n",
+                 o.resume.c_str());
+    return 2;
+  }
+  if (resume && std::filesystem::exists(std::filesystem::path(o.resume) / "summary.csv")) {
+    std::fprintf(stderr,
+                 "error: --resume %s: the run has finished (summary.csv); nothing to resume\n",
+                 o.resume.c_str());
+    return 2;
+  }
+  if (!resume && sceneTakenBySet(o.render ? "render" : "run", o.scene, o.sets)) return 2;
   std::vector<std::string> sets = o.sets;
   // Overrides made from other options, so the loader's messages can name what was typed.
   std::vector<std::pair<std::string, std::string>> typed;
@@ -74,7 +96,7 @@ int runCommand(const RunCommandOptions& o) {
   }
   Scene scene;
   try {
-    scene = loadScene(o.scene, sets);
+    scene = loadScene(scene_path, sets);
     if (o.render && o.frame >= 0) scene.output.render = false;
   } catch (const SceneError& e) {
     for (const std::string& m : e.messages()) {
@@ -84,8 +106,22 @@ int runCommand(const RunCommandOptions& o) {
   }
   printSceneWarnings(scene);
   RunOptions run;
-  run.out_dir = o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.scene).stem()
-                              : std::filesystem::path(o.out);
+  run.out_dir = resume ? std::filesystem::path(o.resume)
+                : o.out.empty()
+                    ? std::filesystem::path("out") / std::filesystem::path(o.scene).stem()
+                    : std::filesystem::path(o.out);
+  run.resume = resume;
+  if (o.until > 0) {
+    run.pause_after = std::lround(o.until / scene.simulation.dt);
+    if (run.pause_after <= 0 || double(run.pause_after) * scene.simulation.dt >=
+                                    scene.simulation.duration - 0.5 * scene.simulation.dt) {
+      std::fprintf(stderr,
+                   "error: --until %g: must lie inside the run (0, %g s); leave it out to fly "
+                   "the whole run\n",
+                   o.until, scene.simulation.duration);
+      return 2;
+    }
+  }
   run.threads = o.threads > 0 ? o.threads : omp_get_num_procs();
   run.dbvt_margin = o.dbvt_margin;
   run.still = o.render && o.frame >= 0;
@@ -108,7 +144,7 @@ int runCommand(const RunCommandOptions& o) {
   }
   // The folder holds this run's files only: an earlier run's (a trajectory.csv this run does not
   // write) would be read as this run's.
-  if (const int removed = clearEarlierRun(run.out_dir)) {
+  if (const int removed = resume ? 0 : clearEarlierRun(run.out_dir)) {
     std::fprintf(stderr, "run: removed %d file%s of an earlier run from %s\n", removed,
                  removed == 1 ? "" : "s", run.out_dir.string().c_str());
   }
@@ -128,10 +164,10 @@ int runCommand(const RunCommandOptions& o) {
                  o.scene.c_str(), static_cast<long long>(scene.birdCount()),
                  run.out_dir.string().c_str());
   } else {
-    std::fprintf(stderr, "run: %s, %lld birds, %.1f s at dt %.4g s, %d threads -> %s\n",
-                 o.scene.c_str(), static_cast<long long>(scene.birdCount()),
-                 scene.simulation.duration, scene.simulation.dt, run.threads,
-                 run.out_dir.string().c_str());
+    std::fprintf(stderr, "run: %s%s, %lld birds, %.1f s at dt %.4g s, %d threads -> %s\n",
+                 resume ? "resuming " : "", scene_path.c_str(),
+                 static_cast<long long>(scene.birdCount()), scene.simulation.duration,
+                 scene.simulation.dt, run.threads, run.out_dir.string().c_str());
   }
   // Ctrl-C and SIGTERM finish the current step and close every file.
   run.stop = &g_stop;
@@ -139,12 +175,28 @@ int runCommand(const RunCommandOptions& o) {
   std::signal(SIGTERM, onSignal);
   try {
     const RunResult r = runScene(scene, run);
+    if (!r.resume_note.empty()) std::fprintf(stderr, "warning: %s\n", r.resume_note.c_str());
+    if (r.resumed_at > 0) {
+      std::fprintf(stderr, "run: resumed at t = %.3f s (step %ld)\n",
+                   r.resumed_at * scene.simulation.dt, r.resumed_at);
+    }
+    if (r.checkpoints > 0) {
+      std::fprintf(stderr, "checkpoints: %ld written, %.2f MB each, %.0f ms per checkpoint\n",
+                   r.checkpoints, r.checkpoint_bytes / 1e6,
+                   1e3 * r.checkpoint_seconds / r.checkpoints);
+    }
     if (r.interrupted) {
+      const bool paused = run.pause_after > 0 && r.steps >= run.pause_after && !g_stop.load();
       std::fprintf(stderr,
-                   "\ninterrupted at t = %.3f s after %ld steps; the outputs up to there "
+                   "\n%s at t = %.3f s after %ld steps; the outputs up to there "
                    "are complete in %s\n",
-                   r.steps * scene.simulation.dt, r.steps, run.out_dir.string().c_str());
-      return 130;
+                   paused ? "stopped (--until)" : "interrupted", r.steps * scene.simulation.dt,
+                   r.steps, run.out_dir.string().c_str());
+      if (r.checkpoints > 0) {
+        std::fprintf(stderr, "continue with: flock2 run --resume %s\n",
+                     run.out_dir.string().c_str());
+      }
+      return paused ? 0 : 130;
     }
     const FlockMetrics& m = r.last;
     if (r.steps > 0) {
@@ -219,6 +271,9 @@ int runCommand(const RunCommandOptions& o) {
                          "flock2 analyze " +
                              d;
     std::printf("next: %s\n", next.c_str());
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
   } catch (const NonFiniteError& e) {
     std::fprintf(stderr, "\nerror: the run stopped: %s\n", e.what());
     return 1;

@@ -15,6 +15,8 @@ struct RunCommandOptions {
   int threads = 0;                ///< --threads; 0 = all cores
   bool quiet = false;             ///< no progress line
   double dbvt_margin = 0.5;       ///< --dbvt-margin [m]
+  std::string resume;             ///< --resume DIR: continue the run in DIR from its checkpoint
+  double until = 0;               ///< --until T: stop at simulated time T with a checkpoint [s]
   // flock2 render: frames of the run, then an MP4 through ffmpeg (when installed).
   bool render = false;               ///< the render subcommand: output.render on
   double fps = 0;                    ///< --fps; 0 keeps [render] fps

@@ -54,7 +54,8 @@ RunFolderFiles finishRunFolder(const Scene& scene, const std::string& title,
   out.series_png = plotSeries(dir, title);
   for (const std::string& f : runOutputFiles(scene, still)) {
     if (f == "series.png" && !out.series_png) continue;
-    if (f == "video.mp4" && !std::filesystem::exists(dir / f)) continue;
+    if ((f == "video.mp4" || f.rfind("checkpoint", 0) == 0) && !std::filesystem::exists(dir / f))
+      continue;
     out.files.push_back(f);
   }
   return out;

@@ -10,13 +10,33 @@ namespace fs = std::filesystem;
 
 // Everything a run or render writes at the top of its folder (scene_run.cpp, run_command.cpp,
 // plots.cpp).
-constexpr const char* kRunFiles[] = {
-    "scene.toml",       "series.csv",    "summary.csv",     "final_state.csv",
-    "trajectory.csv",   "trajectory.h5", "observables.csv", "energy.csv",
-    "energy_birds.csv", "spectrum.csv",  "spectrogram.csv", "events.csv",
-    "spectrogram.png",  "se.png",        "spectrum.gp",     "predators.csv",
-    "catches.csv",      "world.png",     "world.gp",        "series.png",
-    "series.gp",        "still.png",     "video.mp4",       "video.mp4.partial.mp4"};
+constexpr const char* kRunFiles[] = {"scene.toml",
+                                     "series.csv",
+                                     "summary.csv",
+                                     "final_state.csv",
+                                     "trajectory.csv",
+                                     "trajectory.h5",
+                                     "observables.csv",
+                                     "energy.csv",
+                                     "energy_birds.csv",
+                                     "spectrum.csv",
+                                     "spectrogram.csv",
+                                     "events.csv",
+                                     "spectrogram.png",
+                                     "se.png",
+                                     "spectrum.gp",
+                                     "predators.csv",
+                                     "catches.csv",
+                                     "world.png",
+                                     "world.gp",
+                                     "series.png",
+                                     "series.gp",
+                                     "still.png",
+                                     "video.mp4",
+                                     "video.mp4.partial.mp4",
+                                     "checkpoint.bin",
+                                     "checkpoint-previous.bin",
+                                     "checkpoint.bin.partial"};
 
 // What `flock2 analyze` writes into RUN/analysis (analyze_command.cpp).
 constexpr const char* kAnalysisFiles[] = {
@@ -64,6 +84,7 @@ std::vector<std::string> runOutputFiles(const Scene& scene, bool still) {
   add(!scene.predators.empty() || !scene.obstacles.empty(), {"world.png"});
   add(still, {"still.png"});
   add(o.render && !still, {"frames/frame_*.png", "video.mp4"});
+  add(o.checkpoint_every > 0, {"checkpoint.bin", "checkpoint-previous.bin"});
   return files;
 }
 

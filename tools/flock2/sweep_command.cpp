@@ -64,11 +64,16 @@ void writeJobFiles(const fs::path& out, const std::string& program,
   {
     std::ofstream list(out / "jobs.txt");
     for (const Variant& v : variants) {
+      // A run stopped with a checkpoint (a time limit, a signal) resumes from it.
+      const std::string threads = " --threads \"${FLOCK2_THREADS:-1}\"";
+      const std::string log = quoted(v.dir.string() + ".log");
       list << "[ -e " << quoted((v.dir / "summary.csv").string()) << " ] || { mkdir -p "
-           << quoted(v.dir.parent_path().string()) << " && " << programWord(program);
+           << quoted(v.dir.parent_path().string()) << " && if [ -e "
+           << quoted((v.dir / "checkpoint.bin").string()) << " ]; then " << programWord(program)
+           << " run --resume " << quoted(v.dir.string()) << " --quiet" << threads << " >> " << log
+           << " 2>&1; else " << programWord(program);
       for (const std::string& a : v.args) list << ' ' << quoted(a);
-      list << " --threads \"${FLOCK2_THREADS:-1}\" > " << quoted(v.dir.string() + ".log")
-           << " 2>&1; }\n";
+      list << threads << " > " << log << " 2>&1; fi; }\n";
     }
   }
   const auto estimate = estimateRun(base, 1, defaultBenchmarks());
@@ -93,11 +98,22 @@ void writeJobFiles(const fs::path& out, const std::string& program,
           << "##SBATCH --mem=2G\n"
           << "##SBATCH --partition=PARTITION\n"
           << "##SBATCH --account=ACCOUNT\n"
+          << "# Near the time limit (120 s before it) Slurm sends SIGTERM to this script, which\n"
+          << "# passes it to flock2: it writes a checkpoint and stops (exit 130); the task is\n"
+          << "# then requeued and its line resumes the run from the checkpoint.\n"
+          << "#SBATCH --signal=B:TERM@120\n"
+          << "#SBATCH --requeue\n"
           << "# The flock2 binary (default the one that wrote this file): export FLOCK2=...\n"
           << "export FLOCK2_THREADS=\"${SLURM_CPUS_PER_TASK:-1}\"\n"
           << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" "
           << quoted((out / "jobs.txt").string()) << ")\n"
-          << "eval \"$line\"\n"
+          << "setsid bash -c \"$line\" &\n"
+          << "pid=$!\n"
+          << "trap 'kill -TERM -- -\"$pid\" 2>/dev/null' TERM\n"
+          << "wait \"$pid\"; rc=$?\n"
+          << "if [ \"$rc\" -gt 128 ]; then wait \"$pid\"; rc=$?; fi  # woken by the trap\n"
+          << "if [ \"$rc\" -eq 130 ]; then scontrol requeue \"$SLURM_JOB_ID\"; fi\n"
+          << "exit \"$rc\"\n"
           << "# When every task has finished, collect sweep.csv and the figures:\n"
           << "#   " << collect << "\n";
   }
@@ -105,11 +121,15 @@ void writeJobFiles(const fs::path& out, const std::string& program,
   readme << "flock2 sweep of " << vary << " over " << scene_path << ": " << variants.size()
          << " runs, each into <key>=<value>/seed-<seed>/ with a .log beside it.\n\n"
          << "jobs.txt has one shell command per run; a run whose summary.csv exists is skipped,\n"
-         << "so any of these can be repeated after an interruption. Paths are absolute.\n"
+         << "so any of these can be repeated after an interruption; a run stopped by SIGINT or\n"
+         << "SIGTERM leaves a checkpoint and its line resumes it (flock2 run --resume DIR).\n"
+         << "Paths are absolute.\n"
          << "  GNU parallel, N runs at a time on this machine:  parallel -j N < jobs.txt\n"
          << "  threads per run (default 1; results do not depend on it):  FLOCK2_THREADS=2\n"
          << "  another flock2 binary:  FLOCK2=/path/to/flock2 parallel -j N < jobs.txt\n"
-         << "  Slurm: fill in the ##SBATCH placeholders in slurm.sh, then sbatch slurm.sh\n\n"
+         << "  Slurm: fill in the ##SBATCH placeholders in slurm.sh, then sbatch slurm.sh; a task\n"
+         << "  that reaches --time is signalled 120 s before, checkpoints, is requeued and\n"
+         << "  resumes (--signal=B:TERM@120, --requeue)\n\n"
          << "Each run's flight takes " << per_run << ".\n"
          << "When all have finished, collect sweep.csv and sweep_<metric>.png (it runs nothing\n"
          << "that is finished):\n  " << collect << "\n";
@@ -233,6 +253,8 @@ int runSweep(const SweepOptions& o) {
         std::FILE* f = std::freopen(log.c_str(), "w", stdout);
         if (f) dup2(fileno(stdout), STDERR_FILENO);
         std::vector<std::string> args = v->args;
+        if (fs::exists(v->dir / "checkpoint.bin"))  // stopped earlier: continue it
+          args = {"run", "--resume", v->dir.string(), "--quiet"};
         args.insert(args.end(), {"--threads", std::to_string(threads)});
         std::vector<char*> argv = {const_cast<char*>(program.c_str())};
         for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -127,4 +127,16 @@ std::vector<double> powerValues(const PowerTerms& t) {
   return values;
 }
 
+void EnergyMeter::saveState(StateWriter& out) const {
+  out.section("ENRG");
+  out.putVector(sums_);
+  out.put(std::int64_t(samples_));
+}
+
+void EnergyMeter::loadState(StateReader& in) {
+  in.section("ENRG");
+  in.getVector(sums_, sums_.size());
+  samples_ = long(in.get<std::int64_t>());
+}
+
 }  // namespace flock2

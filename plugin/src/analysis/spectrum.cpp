@@ -10,6 +10,7 @@
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace flock2 {
 namespace {
@@ -135,6 +136,29 @@ SpectralEvents findSpectralEvents(const std::vector<SpectrumFrame>& frames, doub
     if (dev > threshold) result.events.push_back({t[j], s[j], dev});
   }
   return result;
+}
+
+void FlockSpectrum::saveState(StateWriter& out) const {
+  out.section("SPEC");
+  out.putVector(rings_);
+  out.put(std::uint64_t(head_));
+  out.put(std::int64_t(count_));
+  out.put(time_);
+  out.putVector(frames_);
+}
+
+void FlockSpectrum::loadState(StateReader& in) {
+  in.section("SPEC");
+  in.getVector(rings_, rings_.size());
+  head_ = std::size_t(in.get<std::uint64_t>());
+  count_ = long(in.get<std::int64_t>());
+  in.get(time_);
+  in.getVector(frames_);
+  if (head_ >= std::size_t(params_.window)) {
+    throw CheckpointError(in.what() + ": corrupt checkpoint: spectrum ring position " +
+                          std::to_string(head_) + " of a " + std::to_string(params_.window) +
+                          "-sample window");
+  }
 }
 
 }  // namespace flock2

@@ -7,6 +7,7 @@
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "convert.hpp"
 #include "flock2/bullet/flock.hpp"
@@ -105,6 +106,16 @@ BroadphaseNeighbourSearch::BroadphaseNeighbourSearch(btBroadphaseInterface& broa
   cell_ = kCellEdge * params.radius;
 }
 
+void BroadphaseNeighbourSearch::saveState(StateWriter& out) const {
+  out.section("NBRS");
+  out.putVector(first_radius_);
+}
+
+void BroadphaseNeighbourSearch::loadState(StateReader& in) {
+  in.section("NBRS");
+  in.getVector(first_radius_);
+}
+
 void BroadphaseNeighbourSearch::updateMembers(std::span<const btBroadphaseProxy* const> proxies) {
   if (proxies_.size() != proxies.size()) {  // set-up
     proxies_.assign(proxies.size(), nullptr);
@@ -154,6 +165,17 @@ void BroadphaseNeighbourSearch::gatherBlock(const FlockSnapshot& s, const Vec3& 
       broadphase_.aabbTest(detail::toBullet(lo + shift - Vec3::Constant(r)),
                            detail::toBullet(hi + shift + Vec3::Constant(r)), q);
     }
+  }
+  // The visible-offset mean sums the candidates in the order they are binned, which is the
+  // order the broadphase tree reported them in; a tree rebuilt from a checkpoint has another
+  // shape, so that sum goes in bird order (docs/design.md, "Checkpoints and Bullet's hidden
+  // state"). Everything else this search returns is independent of the order.
+  if (params_.visible_offset) {
+    std::sort(scratch.reported.begin(), scratch.reported.end(),
+              [](const Candidate& a, const Candidate& b) {
+                return std::tie(a.bird, a.shift_x, a.shift_z) <
+                       std::tie(b.bird, b.shift_x, b.shift_z);
+              });
   }
   // Bin them by cell over the block's box (positions moved back by the image they came
   // through), with a counting sort into packed arrays.
@@ -278,6 +300,8 @@ void BroadphaseNeighbourSearch::search(const FlockSnapshot& s,
   if (keys_.size() != s.size()) {  // set-up
     keys_.resize(s.size());
     block_start_.resize(s.size() + 1);
+  }
+  if (first_radius_.size() != s.size()) {  // set-up (a checkpoint may have restored them)
     first_radius_.assign(s.size(), float(0.5 * params_.radius));
   }
   for (std::int64_t i = 0; i < n; ++i) {

@@ -20,4 +20,14 @@ void DemandChain::computeDemands(const SubstepView& view, std::span<TurnDemand> 
   if (base_) base_->mapTerms(view, demands);
 }
 
+void DemandChain::saveState(StateWriter& out) const {
+  if (base_) base_->saveState(out);
+  for (const TurnDemandTerm* term : terms_) term->saveState(out);
+}
+
+void DemandChain::loadState(StateReader& in) {
+  if (base_) base_->loadState(in);
+  for (TurnDemandTerm* term : terms_) term->loadState(in);
+}
+
 }  // namespace flock2

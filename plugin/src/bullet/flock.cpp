@@ -94,6 +94,42 @@ void Flock::readState(FlockSnapshot& out) const {
   }
 }
 
+void Flock::saveState(StateWriter& out) const {
+  out.section("FLCK");
+  out.put(std::uint64_t(bodies_.size()));
+  out.putValues(previous_angular_velocity_);
+  // The snapshot of the last substep: what other flocks' terms read of this one before it
+  // gathers again (the prey's escape term sees the predators as they were).
+  out.putValues(snapshot_.position);
+  out.putValues(snapshot_.velocity);
+  out.putValues(snapshot_.orientation);
+  out.putValues(snapshot_.angular_velocity);
+  out.put(std::int64_t(substeps_));
+  out.put(time_);
+  out.put(std::uint8_t(search_ != nullptr));
+  if (search_) search_->saveState(out);
+}
+
+void Flock::loadState(StateReader& in) {
+  in.section("FLCK");
+  const auto birds = in.get<std::uint64_t>();
+  if (birds != bodies_.size()) {
+    throw CheckpointError(in.what() + ": the checkpoint has a flock of " + std::to_string(birds) +
+                          " birds, this one " + std::to_string(bodies_.size()));
+  }
+  in.getValues(previous_angular_velocity_);
+  in.getValues(snapshot_.position);
+  in.getValues(snapshot_.velocity);
+  in.getValues(snapshot_.orientation);
+  in.getValues(snapshot_.angular_velocity);
+  substeps_ = long(in.get<std::int64_t>());
+  in.get(time_);
+  if (in.get<std::uint8_t>() != (search_ != nullptr))
+    throw CheckpointError(in.what() +
+                          ": corrupt checkpoint: neighbour search on in one, off in the other");
+  if (search_) search_->loadState(in);
+}
+
 void Flock::onSubstep(void* self, float dt) {
   static_cast<Flock*>(self)->substep(double(dt));
 }

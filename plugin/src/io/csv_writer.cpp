@@ -9,17 +9,61 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "flock2/io/state_stream.hpp"
 
 namespace flock2 {
 
-CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
-    : path_(path),
-      fd_(::open((path.string() + ".partial").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC,
-                 0644)),
-      columns_(columns.size()) {
-  if (fd_ < 0) {
+namespace {
+
+// Creates `path`.partial, empty.
+int create(const std::filesystem::path& path) {
+  const int fd =
+      ::open((path.string() + ".partial").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
     throw std::runtime_error(path.string() + ": cannot write (" + std::strerror(errno) + ")");
   }
+  return fd;
+}
+
+// Opens `path`.partial for appending after cutting it to `size` bytes (see the constructor).
+int reopen(const std::filesystem::path& path, std::uint64_t size) {
+  const std::filesystem::path partial = path.string() + ".partial";
+  std::error_code ec;
+  if (!std::filesystem::exists(partial) && std::filesystem::exists(path)) {
+    std::filesystem::rename(path, partial, ec);
+    if (ec) throw std::runtime_error(path.string() + ": cannot reopen (" + ec.message() + ")");
+  }
+  const auto have = std::filesystem::file_size(partial, ec);
+  if (ec || have < size) {
+    throw CheckpointError(
+        path.string() +
+        (ec ? std::string(" is missing") : " has " + std::to_string(have) + " bytes") +
+        " where the checkpoint expects at least " + std::to_string(size) +
+        ": the run's files were changed after it; run from the start");
+  }
+  std::filesystem::resize_file(partial, size, ec);
+  if (ec) throw std::runtime_error(partial.string() + ": cannot cut back (" + ec.message() + ")");
+  const int fd = ::open(partial.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    throw std::runtime_error(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+  }
+  return fd;
+}
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
+    : CsvWriter(path, std::move(columns), std::nullopt) {}
+
+CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns,
+                     std::optional<std::uint64_t> resume_at)
+    : path_(path),
+      fd_(resume_at ? reopen(path, *resume_at) : create(path)),
+      columns_(columns.size()) {
+  if (resume_at) return;
   for (const std::string& c : columns) buffer_ += (buffer_.empty() ? "" : ",") + c;
   buffer_ += '\n';
   flush();
@@ -39,7 +83,8 @@ void CsvWriter::close() {
   fd_ = -1;
   std::error_code ec;
   std::filesystem::rename(path_.string() + ".partial", path_, ec);
-  if (ec) throw std::runtime_error(path_.string() + ": cannot rename into place (" + ec.message() + ")");
+  if (ec)
+    throw std::runtime_error(path_.string() + ": cannot rename into place (" + ec.message() + ")");
 }
 
 void CsvWriter::flush() {

@@ -373,6 +373,9 @@ void outputKeys(V& v, OutputSettings& o) {
             "`flock2 analyze`)");
   v.number("observables_interval", o.observables_interval, above(0), "s",
            "observables.csv row interval, from settle_time on (ours)");
+  v.number("checkpoint_every", o.checkpoint_every, atLeast(0), "s",
+           "write checkpoint.bin (the run's whole state, for `flock2 run --resume`) every this "
+           "much simulated time, a whole number of steps; 0 = only when interrupted");
 }
 
 // Every table in file order, with what the reference says of it.

@@ -193,4 +193,36 @@ std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld& world,
   return addSceneToWorld(world, loadScene(path), threads);
 }
 
+template <class Self, class Visit>
+void SceneInstance::forEachPart(Self& m, Visit&& visit) {
+  visit(m.perception_.get());
+  visit(m.reynolds_.get());
+  visit(m.avoidance_.get());
+  visit(m.predator_avoidance_.get());
+  visit(m.escape_.get());
+  visit(m.hunter_.get());
+  visit(m.flock_.get());
+  visit(m.predators_.get());
+}
+
+void SceneInstance::saveState(StateWriter& out) const {
+  out.section("SCNE");
+  forEachPart(*this, [&](const auto* part) {
+    out.put(std::uint8_t(part != nullptr));
+    if (part) part->saveState(out);
+  });
+}
+
+void SceneInstance::loadState(StateReader& in) {
+  in.section("SCNE");
+  forEachPart(*this, [&](auto* part) {
+    if (in.get<std::uint8_t>() != (part != nullptr)) {
+      throw CheckpointError(in.what() +
+                            ": the checkpoint's scene has other parts (perception, obstacles, "
+                            "predators) than this one: it belongs to another scene");
+    }
+    if (part) part->loadState(in);
+  });
+}
+
 }  // namespace flock2

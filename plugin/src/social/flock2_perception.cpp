@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <utility>
 
 #include "flock2/social/social_terms.hpp"
@@ -39,6 +40,25 @@ Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
   if (box.wrap_x) c.x() = circular(cx, sx, box.min.x(), box.lengthX());
   if (box.wrap_z) c.z() = circular(cz, sz, box.min.z(), box.lengthZ());
   return c;
+}
+
+void Flock2Perception::saveState(StateWriter& out) const {
+  out.section("F2PC");
+  out.putVector(targets_);
+  out.putVector(delayed_);
+  out.put(std::uint64_t(delay_slot_));
+}
+
+void Flock2Perception::loadState(StateReader& in) {
+  in.section("F2PC");
+  in.getVector(targets_, targets_.size());
+  in.getVector(delayed_, delayed_.size());
+  delay_slot_ = std::size_t(in.get<std::uint64_t>());
+  if (delay_slot_ >= std::size_t(std::max(1, params_.perception_delay_steps))) {
+    throw CheckpointError(in.what() + ": corrupt checkpoint: perception delay slot " +
+                          std::to_string(delay_slot_) + " of " +
+                          std::to_string(params_.perception_delay_steps));
+  }
 }
 
 void Flock2Perception::resize(std::size_t birds) {

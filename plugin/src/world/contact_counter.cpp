@@ -3,6 +3,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>
+#include <string>
 
 #include "flock2/bullet/flock.hpp"
 #include "flock2/world/obstacle_field.hpp"
@@ -44,6 +45,28 @@ void ContactCounter::update(btDispatcher& dispatcher) {
     touching_obstacles_ += current_[i] & 1;
   }
   std::swap(previous_, current_);
+}
+
+void ContactCounter::saveState(StateWriter& out) const {
+  out.section("CONT");
+  out.putVector(previous_);
+  out.putVector(current_);
+  for (const long v : {obstacle_events_, ground_events_, touching_obstacles_})
+    out.put(std::int64_t(v));
+}
+
+void ContactCounter::loadState(StateReader& in) {
+  in.section("CONT");
+  in.getVector(previous_);
+  in.getVector(current_);
+  if (previous_.size() != current_.size() ||
+      (!previous_.empty() && previous_.size() != flock_.size())) {
+    throw CheckpointError(in.what() + ": corrupt checkpoint: contact flags for " +
+                          std::to_string(previous_.size()) + " birds, the flock has " +
+                          std::to_string(flock_.size()));
+  }
+  for (long* v : {&obstacle_events_, &ground_events_, &touching_obstacles_})
+    *v = long(in.get<std::int64_t>());
 }
 
 }  // namespace flock2

@@ -206,4 +206,20 @@ void Hunter::computeDemands(const SubstepView& view, std::span<TurnDemand> deman
   }
 }
 
+void Hunter::saveState(StateWriter& out) const {
+  out.section("HUNT");
+  out.putVector(predators_);
+  out.putVector(catches_);
+  out.put(std::int64_t(strikes_));
+  out.put(std::int64_t(misses_));
+}
+
+void Hunter::loadState(StateReader& in) {
+  in.section("HUNT");
+  in.getVector(predators_);
+  in.getVector(catches_);
+  strikes_ = long(in.get<std::int64_t>());
+  misses_ = long(in.get<std::int64_t>());
+}
+
 }  // namespace flock2

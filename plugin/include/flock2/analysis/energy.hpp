@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flock2/bullet/flock.hpp"
+#include "flock2/io/state_stream.hpp"
 
 namespace flock2 {
 
@@ -57,6 +58,10 @@ class EnergyMeter {
   /// Mean over birds of the window means.
   PowerTerms flockMean() const;
   long samples() const { return samples_; }
+  /// Checkpoints: every bird's running sums and the sample count.
+  void saveState(StateWriter& out) const;
+  /// See saveState(); throws CheckpointError for another bird count.
+  void loadState(StateReader& in);
   std::size_t birds() const { return sums_.size(); }
 
  private:

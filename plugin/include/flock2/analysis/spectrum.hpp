@@ -6,6 +6,8 @@
 #include <span>
 #include <vector>
 
+#include "flock2/io/state_stream.hpp"
+
 namespace flock2 {
 
 /// Settings of the STFT and its bands (paper section 3.2, Appendix A).
@@ -50,6 +52,11 @@ class FlockSpectrum {
   /// Frequency of bin k is k * binHz() [Hz] (0.39 Hz at 200 Hz and N = 512).
   double binHz() const { return sample_rate_ / params_.window; }
   const SpectrumParams& params() const { return params_; }
+  /// Checkpoints: every bird's ring buffer, where it starts, the samples and the time so far,
+  /// and every frame made (the spectral events are found over all of them at the end).
+  void saveState(StateWriter& out) const;
+  /// See saveState(); throws CheckpointError for another bird count or window.
+  void loadState(StateReader& in);
 
  private:
   void transform(int threads);

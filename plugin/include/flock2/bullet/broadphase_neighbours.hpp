@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flock2/bullet/flock_snapshot.hpp"
+#include "flock2/io/state_stream.hpp"
 #include "flock2/neighbours/neighbourhood.hpp"
 #include "flock2/neighbours/periodic_box.hpp"
 
@@ -51,6 +52,12 @@ class BroadphaseNeighbourSearch {
     std::int32_t bird;
     std::int8_t shift_x, shift_z;
   };
+
+  /// Checkpoints: the per-bird radius of the capped first pass, which follows the density the
+  /// bird saw in earlier substeps.
+  void saveState(StateWriter& out) const;
+  /// See saveState().
+  void loadState(StateReader& in);
 
  private:
   // Maps the proxies' unique ids to birds for those that changed since the last search.

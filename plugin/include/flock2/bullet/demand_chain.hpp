@@ -27,6 +27,10 @@ class DemandChain final : public TurnDemandSource {
   /// Sizes the base and every term.
   void resize(std::size_t birds) override;
   void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
+  /// Checkpoints: the base source's state, then each term's, in the order they were added.
+  void saveState(StateWriter& out) const override;
+  /// See saveState().
+  void loadState(StateReader& in) override;
 
  private:
   TurnDemandSource* base_;

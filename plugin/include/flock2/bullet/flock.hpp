@@ -174,6 +174,14 @@ class Flock {
 
   /// Substeps flown since construction.
   long substeps() const { return substeps_; }
+  /// Checkpoints: what the flock carries from one substep to the next besides its bodies (which
+  /// saveWorldState() keeps): each bird's angular velocity of the last substep (for its angular
+  /// acceleration), the snapshot of the last substep (which other flocks' terms read before
+  /// this one gathers again), the substep count and time, and the neighbour search's per-bird
+  /// first-pass radius. Call between substeps.
+  void saveState(StateWriter& out) const;
+  /// See saveState(); throws CheckpointError for another bird count.
+  void loadState(StateReader& in);
   /// Simulated time flown since construction [s].
   double time() const { return time_; }
 

@@ -1,8 +1,10 @@
 #pragma once
 // CSV files with a header row, written row by row and flushed whole.
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,13 @@ namespace flock2 {
 class CsvWriter {
  public:
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+  /// With `resume_at` set, continues a file an earlier run of the same columns wrote: its
+  /// `<path>.partial` (or `path`, renamed back to `<path>.partial`) is cut to `resume_at` bytes
+  /// (where the rows stood when that run's checkpoint was written) and rows are appended from
+  /// there; no header is written. Throws CheckpointError when the file is missing or shorter.
+  /// Without it, as the constructor above.
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns,
+            std::optional<std::uint64_t> resume_at);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

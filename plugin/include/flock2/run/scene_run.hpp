@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "flock2/analysis/energy.hpp"
 #include "flock2/analysis/flock_metrics.hpp"
@@ -43,6 +44,16 @@ struct RunOptions {
   /// When set and true, the run stops after the current step, writes the final state and
   /// closes every file (e.g. from a SIGINT handler). RunResult::interrupted tells.
   const std::atomic<bool>* stop = nullptr;
+  /// Continue the run recorded in out_dir from its latest checkpoint (checkpoint.bin) instead
+  /// of starting it: `scene` must be the one in out_dir/scene.toml (the checkpoint's scene hash
+  /// is checked), scene.toml is left as it is, the streamed outputs are cut back to where they
+  /// stood at the checkpoint and appended to, and the run goes on from the checkpoint's step;
+  /// its files come out byte for byte as those of the run flown without a break. Throws
+  /// CheckpointError when there is no usable checkpoint (naming why).
+  bool resume = false;
+  /// runScene() only: stop after this many steps in all (fewer than the scene's), writing a
+  /// checkpoint as an interrupt does, so the run can be continued in pieces (resume). 0: none.
+  long pause_after = 0;
 };
 
 /// What a finished run measured.
@@ -67,7 +78,12 @@ struct RunResult {
   long catches = 0;                             ///< predator catches over the run
   long strikes = 0;                             ///< predator strikes begun over the run
   long frames = 0;                              ///< PNG frames rendered (output.render)
-  double render_seconds = 0;  ///< wall time spent rendering and writing frames [s]
+  long resumed_at = 0;            ///< the step the run was resumed at (0: flown from the start)
+  std::string resume_note;        ///< why an older checkpoint was resumed from, when one was
+  long checkpoints = 0;           ///< checkpoints written by this process
+  double checkpoint_seconds = 0;  ///< wall time spent writing them [s]
+  std::uint64_t checkpoint_bytes = 0;  ///< the size of the last one [bytes]
+  double render_seconds = 0;           ///< wall time spent rendering and writing frames [s]
 };
 
 /// A run stopped by a non-finite value; the outputs written up to that step are complete CSV.
@@ -104,6 +120,17 @@ class SceneRun {
   /// Throws what step(steps) would throw before flying anything (finished, stopped on a
   /// non-finite value, negative, past the recorded end); returns quietly otherwise.
   void checkStep(long steps) const;
+  /// Writes the run's whole state to out_dir/checkpoint.bin (kept atomically, the one before as
+  /// checkpoint-previous.bin; run/checkpoint.hpp): the world's bodies and contact points, the
+  /// flock's, perception's, hunter's and contact counter's state, what every output has
+  /// accumulated, and each streamed file's length after flushing it. Done by step() every
+  /// output.checkpoint_every and by runScene() when stopped. Changes nothing the run computes.
+  /// Nothing when this step's checkpoint is written already (or was resumed from).
+  /// Throws std::logic_error when not recording, after finish() or a non-finite stop;
+  /// CheckpointError when the scene writes an HDF5 trajectory (not supported yet).
+  void writeCheckpoint();
+  /// Whether writeCheckpoint() can be called now.
+  bool canCheckpoint() const;
   /// Steps flown so far.
   long stepsFlown() const;
   /// The scene's duration in steps, round(duration / dt); 0 with RunOptions::spawn_only.

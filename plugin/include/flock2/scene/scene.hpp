@@ -166,6 +166,9 @@ struct OutputSettings {
   /// rows `flock2 analyze` writes, every observables_interval from settle_time on.
   bool observables = false;
   double observables_interval = 1.0;  ///< [s] (ours: 1 s, about 0.1 s of analysis at 5,000 birds)
+  /// Write the run's whole state to checkpoint.bin every this much simulated time [s] (a whole
+  /// number of steps; 0 = only when interrupted), so `flock2 run --resume` can continue it.
+  double checkpoint_every = 0.0;
 };
 
 /// A whole scene. Angles in degrees, as in the file.

@@ -50,7 +50,19 @@ class SceneInstance {
   const PredatorEscape* escape() const { return escape_.get(); }
   const Scene& scene() const { return scene_; }
 
+  /// Checkpoints: the state the scene's parts carry from one substep to the next, between
+  /// substeps: the flock's and the predators' (Flock::saveState), the perception's, the
+  /// obstacle and escape terms' and the hunter's. The bodies themselves are the world's
+  /// (saveWorldState()).
+  void saveState(StateWriter& out) const;
+  /// Reads what saveState() wrote into an instance of the same scene put into a world built the
+  /// same way; throws CheckpointError when it does not fit.
+  void loadState(StateReader& in);
+
  private:
+  // Calls visit(part) for each stateful part in the checkpoint's order (null where absent).
+  template <class Self, class Visit>
+  static void forEachPart(Self& self, Visit&& visit);
   friend std::unique_ptr<SceneInstance> addSceneToWorld(btDiscreteDynamicsWorld&, const Scene&,
                                                         int);
   explicit SceneInstance(const Scene& scene);

@@ -36,6 +36,11 @@ class Flock2Perception final : public TurnDemandSource {
   /// pitch held to +-90 degrees), once. Literal reading: that is the demand. Integrating: it is
   /// this substep's increment of the bird's targets, and the demand is the targets' offset.
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
+  /// Checkpoints: the integrating targets and the perception delay line (its sums and the slot
+  /// written next); what each substep recomputes (boundary flags, the centroid) is not kept.
+  void saveState(StateWriter& out) const override;
+  /// See saveState(); throws CheckpointError for another bird count or delay.
+  void loadState(StateReader& in) override;
 
   /// 1 for each bird the boundary term acted on in the last substep (n_i < B), else 0.
   std::span<const std::uint8_t> boundaryActive() const { return boundary_active_; }

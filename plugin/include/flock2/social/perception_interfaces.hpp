@@ -16,6 +16,7 @@
 
 #include "flock2/bullet/flock_snapshot.hpp"
 #include "flock2/flight/attitude_controller.hpp"
+#include "flock2/io/state_stream.hpp"
 #include "flock2/neighbours/neighbourhood.hpp"
 
 namespace flock2 {
@@ -66,6 +67,13 @@ class TurnDemandSource {
     (void)view;
     (void)terms;
   }
+
+  /// Checkpoints: writes the state this source carries from one substep to the next (integrating
+  /// targets, a delay line), and reads it back into one set up the same way. Called between
+  /// substeps only. Default: no state carried over; a source that keeps some must override both.
+  virtual void saveState(StateWriter& out) const { (void)out; }
+  /// See saveState(). Throws CheckpointError when what it reads does not fit (another bird count).
+  virtual void loadState(StateReader& in) { (void)in; }
 };
 
 /// Computes every bird's social force for one substep, for force-based models (docs/design.md,
@@ -79,6 +87,13 @@ class SocialForceSource {
   virtual void resize(std::size_t birds) { (void)birds; }
   /// Fills `forces` (one per bird, same order as the snapshot) [N].
   virtual void computeForces(const SubstepView& view, std::span<Vec3> forces) = 0;
+
+  /// Checkpoints: writes the state this source carries from one substep to the next (integrating
+  /// targets, a delay line), and reads it back into one set up the same way. Called between
+  /// substeps only. Default: no state carried over; a source that keeps some must override both.
+  virtual void saveState(StateWriter& out) const { (void)out; }
+  /// See saveState(). Throws CheckpointError when what it reads does not fit (another bird count).
+  virtual void loadState(StateReader& in) { (void)in; }
 };
 
 /// One extra perception term that adds to every bird's turn demand.
@@ -96,6 +111,13 @@ class TurnDemandTerm {
   virtual void resize(std::size_t birds) { (void)birds; }
   /// Adds this term's demand to `demands` (one per bird, same order as the snapshot).
   virtual void addDemands(const SubstepView& view, std::span<TurnDemand> demands) = 0;
+
+  /// Checkpoints: writes the state this term carries from one substep to the next (integrating
+  /// targets, a delay line), and reads it back into one set up the same way. Called between
+  /// substeps only. Default: no state carried over; a term that keeps some must override both.
+  virtual void saveState(StateWriter& out) const { (void)out; }
+  /// See saveState(). Throws CheckpointError when what it reads does not fit (another bird count).
+  virtual void loadState(StateReader& in) { (void)in; }
 };
 
 }  // namespace flock2

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "flock2/io/state_stream.hpp"
+
 class btDispatcher;
 
 namespace flock2 {
@@ -30,6 +32,10 @@ class ContactCounter {
   long groundCollisions() const { return ground_events_; }      ///< with the others (ground)
   /// Birds touching an avoided obstacle in the last substep.
   long touchingObstacles() const { return touching_obstacles_; }
+  /// Checkpoints: which birds touched what in the last substep, and the counts so far.
+  void saveState(StateWriter& out) const;
+  /// See saveState().
+  void loadState(StateReader& in);
 
  private:
   const Flock& flock_;

@@ -83,6 +83,11 @@ class Hunter final : public TurnDemandSource {
 
   void resize(std::size_t predators) override;
   void computeDemands(const SubstepView& view, std::span<TurnDemand> demands) override;
+  /// Checkpoints: every predator's state machine (state, when it began, target, nearest prey),
+  /// the catches so far and the strike and miss counts.
+  void saveState(StateWriter& out) const override;
+  /// See saveState().
+  void loadState(StateReader& in) override;
 
   /// State of a predator (kCruise before the first substep).
   HuntState state(std::size_t predator) const { return at(predator).state; }

@@ -14,6 +14,8 @@ class EnergyOutput final : public RunOutput {
   void afterStep(const RunContext& run, long step) override {
     if (step > run.settle_steps) meter_.add(run.flock, run.dt);
   }
+  void saveState(StateWriter& out) const override { meter_.saveState(out); }
+  void loadState(StateReader& in) override { meter_.loadState(in); }
   void finish(const RunContext& run) override {
     std::vector<std::string> columns = {"bird"};
     for (const std::string& c : powerColumnNames()) columns.push_back(c);

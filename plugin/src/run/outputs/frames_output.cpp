@@ -33,6 +33,14 @@ class FramesOutput final : public RunOutput {
     ++run.result->frames;
     addTime(run, t0);
   }
+  void saveState(StateWriter& out) const override {
+    out.section("FRAM");
+    out.put(std::int64_t(last_step_));
+  }
+  void loadState(StateReader& in) override {
+    in.section("FRAM");
+    last_step_ = long(in.get<std::int64_t>());
+  }
   void finish(const RunContext& run) override {
     if (!run.options.still) return;
     const auto t0 = std::chrono::steady_clock::now();

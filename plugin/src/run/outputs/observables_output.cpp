@@ -14,7 +14,8 @@ class ObservablesOutput final : public RunOutput {
   explicit ObservablesOutput(const RunContext& run)
       : every_(std::max(1L, std::lround(run.scene.output.observables_interval / run.dt))),
         field_(observablesParams(run.scene)),
-        csv_(run.options.out_dir / "observables.csv", observableColumns()) {}
+        csv_(run.options.out_dir / "observables.csv", observableColumns(),
+             run.resumeAt("observables.csv")) {}
 
   void afterStep(const RunContext& run, long step) override {
     if (step == 0 || step < run.settle_steps || step % every_ != 0) return;

@@ -15,8 +15,10 @@ class PredatorOutput final : public RunOutput {
       : every_(std::max(1L, std::lround(run.scene.output.series_interval / run.dt))),
         tracks_(run.options.out_dir / "predators.csv",
                 {"time_s", "predator", "x_m", "y_m", "z_m", "speed_mps", "state", "target",
-                 "nearest_bird_m"}),
-        catches_(run.options.out_dir / "catches.csv", {"time_s", "predator", "bird"}) {}
+                 "nearest_bird_m"},
+                run.resumeAt("predators.csv")),
+        catches_(run.options.out_dir / "catches.csv", {"time_s", "predator", "bird"},
+                 run.resumeAt("catches.csv")) {}
 
   void afterStep(const RunContext& run, long step) override {
     if (step % every_ != 0) return;
@@ -42,6 +44,14 @@ class PredatorOutput final : public RunOutput {
   void flush() override {
     tracks_.flush();
     catches_.flush();
+  }
+  void saveState(StateWriter& out) const override {
+    out.section("PRED");
+    out.put(std::uint64_t(written_));
+  }
+  void loadState(StateReader& in) override {
+    in.section("PRED");
+    written_ = std::size_t(in.get<std::uint64_t>());
   }
   void finish(const RunContext& run) override {
     run.result->catches = long(run.instance.hunter()->catches().size());

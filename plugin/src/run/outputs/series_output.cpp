@@ -14,7 +14,7 @@ class SeriesOutput final : public RunOutput {
   explicit SeriesOutput(const RunContext& run)
       : row_(run),
         every_(std::max(1L, std::lround(run.scene.output.series_interval / run.dt))),
-        csv_(run.options.out_dir / "series.csv", row_.columns()) {}
+        csv_(run.options.out_dir / "series.csv", row_.columns(), run.resumeAt("series.csv")) {}
 
   void afterStep(const RunContext& run, long step) override {
     if (step % every_ != 0) return;

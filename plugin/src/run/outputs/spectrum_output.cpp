@@ -23,9 +23,10 @@ class SpectrumOutput final : public RunOutput {
       : spectrum_(run.flock.size(), 1.0 / run.dt, spectrumParams(run.scene), run.options.threads),
         samples_(run.flock.size()),
         frames_csv_(run.options.out_dir / "spectrum.csv",
-                    {"time_s", "se_rad2ps4", "low_band_rad2ps4", "high_band_rad2ps4"}),
+                    {"time_s", "se_rad2ps4", "low_band_rad2ps4", "high_band_rad2ps4"},
+                    run.resumeAt("spectrum.csv")),
         bins_csv_(run.options.out_dir / "spectrogram.csv",
-                  {"time_s", "frequency_hz", "power_rad2ps4"}) {}
+                  {"time_s", "frequency_hz", "power_rad2ps4"}, run.resumeAt("spectrogram.csv")) {}
 
   void afterStep(const RunContext& run, long step) override {
     if (step == 0) return;  // no substep yet: no angular acceleration
@@ -46,6 +47,8 @@ class SpectrumOutput final : public RunOutput {
     frames_csv_.flush();
     bins_csv_.flush();
   }
+  void saveState(StateWriter& out) const override { spectrum_.saveState(out); }
+  void loadState(StateReader& in) override { spectrum_.loadState(in); }
   void finish(const RunContext& run) override {
     flush();
     const Scene& scene = run.scene;

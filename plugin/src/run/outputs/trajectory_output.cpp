@@ -15,7 +15,8 @@ class CsvTrajectoryOutput final : public RunOutput {
       : every_(run.scene.output.trajectory_every),
         csv_(run.options.out_dir / "trajectory.csv",
              {"step", "time_s", "bird", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "qw",
-              "qx", "qy", "qz", "wx_radps", "wy_radps", "wz_radps"}) {}
+              "qx", "qy", "qz", "wx_radps", "wy_radps", "wz_radps"},
+             run.resumeAt("trajectory.csv")) {}
 
   void afterStep(const RunContext& run, long step) override {
     if (step % every_ != 0) return;
