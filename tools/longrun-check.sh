@@ -39,7 +39,7 @@ timed() {
   local rc=0
   /usr/bin/time -f "%M %e" -o "$log.time" "$flock2" "$@" > "$log" 2>&1 || rc=$?
   if [ "$rc" -ne 0 ]; then echo "longrun-check.sh: flock2 $* exited $rc:" >&2; tail -3 "$log" >&2; exit 1; fi
-  awk '{ printf "%.0f %.0f", $1 / 1024, $2 }' "$log.time"
+  awk '{ printf "%.0f %.0f\n", $1 / 1024, $2 }' "$log.time"
 }
 echo "scene $scene, ${birds:-its} birds, $duration s, $threads threads; one go, then $pieces pieces"
 read -r peak wall < <(timed "$out/whole.log" run "$scene" --quiet --threads "$threads" \

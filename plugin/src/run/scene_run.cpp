@@ -7,14 +7,18 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "flock2/analysis/field_observables.hpp"
 #include "flock2/bullet/parallel_world.hpp"
+#include "flock2/bullet/world_state.hpp"
+#include "flock2/run/checkpoint.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "flock2/scene/scene_world.hpp"
+#include "flock2/version.hpp"
 #include "flock2/world/contact_counter.hpp"
 #include "outputs/run_outputs.hpp"
 #include "outputs/series_row.hpp"
@@ -45,7 +49,7 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
 // a run always has); nothing when the run records nothing.
 Clock::time_point prepareFolder(const Scene& scene, const RunOptions& options) {
   const auto start = Clock::now();
-  if (options.out_dir.empty()) return start;
+  if (options.out_dir.empty() || options.resume) return start;  // a resumed run keeps its own
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec) {
@@ -54,6 +58,45 @@ Clock::time_point prepareFolder(const Scene& scene, const RunOptions& options) {
   }
   writeText(options.out_dir / "scene.toml", resolvedSceneToml(scene));
   return start;
+}
+
+// The checkpoint a resumed run continues from (none for a run from the start).
+std::optional<LoadedCheckpoint> loadForResume(const Scene& scene, const RunOptions& options,
+                                              std::uint64_t hash) {
+  if (!options.resume) return std::nullopt;
+  if (options.out_dir.empty()) {
+    throw std::invalid_argument("RunOptions::resume needs the run's folder as out_dir");
+  }
+  LoadedCheckpoint c = readCheckpoint(options.out_dir, hash);
+  const long planned = std::lround(scene.simulation.duration / scene.simulation.dt);
+  if (c.header.step < 0 || c.header.step > planned) {
+    throw CheckpointError(c.path.string() + ": corrupt checkpoint: step " +
+                          std::to_string(c.header.step) + " of a " + std::to_string(planned) +
+                          "-step run");
+  }
+  return c;
+}
+
+// The wall time the run had taken before its checkpoint [s], read ahead of the rest.
+double wallBefore(const std::optional<LoadedCheckpoint>& c) {
+  if (!c) return 0;
+  StateReader in(c->payload.data(), c->payload.size(), c->path.string());
+  in.section("RUNS");
+  in.get<std::int64_t>();
+  return in.get<double>();
+}
+
+// The streamed files of a recording run: every CSV open in the folder (`name.partial`), by
+// name, with its length [bytes] (after the outputs were flushed).
+std::map<std::string, std::uint64_t> streamedFiles(const std::filesystem::path& dir) {
+  std::map<std::string, std::uint64_t> files;
+  const std::string suffix = ".csv.partial";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= suffix.size() || !name.ends_with(suffix)) continue;
+    files[name.substr(0, name.size() - std::string(".partial").size())] = entry.file_size();
+  }
+  return files;
 }
 
 // Sets gDbvtMargin for the life of a run and restores it afterwards.
@@ -71,18 +114,111 @@ struct SceneRun::Impl {
   Impl(const Scene& s, const RunOptions& o)
       : scene(s),
         options(o),
-        start(prepareFolder(scene, options)),
+        hash(sceneHash(scene)),
+        checkpoint(loadForResume(scene, options, hash)),
+        start(prepareFolder(scene, options) -
+              std::chrono::duration_cast<Clock::duration>(
+                  std::chrono::duration<double>(wallBefore(checkpoint)))),
         margin(options.dbvt_margin),
         dispatcher(&config),
         world(&dispatcher, &broadphase, &solver, &config, std::max(1, options.threads)) {
     world.setGravity(btVector3(0, btScalar(-scene.world.gravity), 0));  // birds apply their own
+    // Results that do not depend on the broadphase's past, so a checkpoint can be resumed.
+    makeWorldOrderIndependent(world);
     instance = addSceneToWorld(world, scene, options.threads);
     if (!scene.obstacles.empty()) contacts.emplace(instance->flock(), instance->obstacles());
     run.emplace(scene, options, world, *instance, contacts ? &*contacts : nullptr, result, start);
+    planned = options.spawn_only ? 0 : std::lround(scene.simulation.duration / run->dt);
+    checkpoint_every = std::lround(scene.output.checkpoint_every / run->dt);
+    std::optional<StateReader> in;
+    if (checkpoint) {
+      in.emplace(checkpoint->payload.data(), checkpoint->payload.size(), checkpoint->path.string());
+      readRunSection(*in);
+    }
+    // Made at the spawn, as in the run that wrote the checkpoint (the collision columns keep
+    // the spawn's velocities); the checkpoint's state goes in after.
     metrics = std::make_unique<SeriesRow>(*run);
     if (!options.out_dir.empty()) outputs = makeRunOutputs(*run);
-    planned = options.spawn_only ? 0 : std::lround(scene.simulation.duration / run->dt);
-    for (const auto& o : outputs) o->afterStep(*run, 0);
+    if (!in) {
+      for (const auto& o : outputs) o->afterStep(*run, 0);
+      return;
+    }
+    restoreWorldState(world, *in);
+    instance->loadState(*in);
+    if (in->get<std::uint8_t>() != contacts.has_value()) {
+      throw CheckpointError(in->what() +
+                            ": the checkpoint's scene has no obstacles where this "
+                            "one has, or the other way round: it belongs to another scene");
+    }
+    if (contacts) contacts->loadState(*in);
+    if (in->get<std::uint64_t>() != outputs.size()) {
+      throw CheckpointError(in->what() +
+                            ": the checkpoint records other outputs than this "
+                            "scene writes: it belongs to another scene");
+    }
+    for (const auto& o : outputs) o->loadState(*in);
+    in->expectEnd();
+    result.resumed_at = flown;
+    checkpointed = flown;
+    result.resume_note = checkpoint->note;
+    checkpoint.reset();  // the payload is no longer needed
+  }
+
+  // The checkpoint's first sections: where the run stood and which files it streams.
+  void readRunSection(StateReader& in) {
+    in.section("RUNS");
+    flown = long(in.get<std::int64_t>());
+    if (flown != checkpoint->header.step) {
+      throw CheckpointError(in.what() + ": corrupt checkpoint: its header says step " +
+                            std::to_string(checkpoint->header.step) + ", its state step " +
+                            std::to_string(flown));
+    }
+    in.get<double>();  // the wall time before, read ahead (wallBefore)
+    in.get(result.step_seconds);
+    in.get(result.analysis_seconds);
+    in.get(result.render_seconds);
+    result.frames = long(in.get<std::int64_t>());
+    in.get(result.last);
+    in.section("FILE");
+    const auto files = in.get<std::uint64_t>();
+    for (std::uint64_t f = 0; f < files; ++f) {
+      const std::string name = in.getString();
+      run->resume_files[name] = in.get<std::uint64_t>();
+    }
+    run->resuming = true;
+  }
+
+  void writeCheckpoint() {
+    if (checkpointed == flown) return;  // this step's is written
+    const auto t0 = Clock::now();
+    flushAll();
+    StateWriter out;
+    out.section("RUNS");
+    out.put(std::int64_t(flown));
+    out.put(seconds(start));
+    out.put(result.step_seconds);
+    out.put(result.analysis_seconds);
+    out.put(result.render_seconds);
+    out.put(std::int64_t(result.frames));
+    out.put(result.last);
+    out.section("FILE");
+    const auto files = streamedFiles(options.out_dir);
+    out.put(std::uint64_t(files.size()));
+    for (const auto& [name, size] : files) {
+      out.putString(name);
+      out.put(size);
+    }
+    saveWorldState(world, out);
+    instance->saveState(out);
+    out.put(std::uint8_t(contacts.has_value()));
+    if (contacts) contacts->saveState(out);
+    out.put(std::uint64_t(outputs.size()));
+    for (const auto& o : outputs) o->saveState(out);
+    result.checkpoint_bytes = flock2::writeCheckpoint(
+        options.out_dir, {kCheckpointFormat, hash, flown, commitId()}, out.bytes());
+    ++result.checkpoints;
+    checkpointed = flown;
+    result.checkpoint_seconds += seconds(t0);
   }
 
   void flushAll() {
@@ -110,11 +246,14 @@ struct SceneRun::Impl {
       throw NonFiniteError(flock.fault().message() + where);
     }
     for (const auto& o : outputs) o->afterStep(*run, flown);
+    if (checkpoint_every > 0 && flown % checkpoint_every == 0 && flown < planned) writeCheckpoint();
   }
 
   const Scene scene;
   const RunOptions options;
-  const Clock::time_point start;
+  const std::uint64_t hash;                    // sceneHash(scene)
+  std::optional<LoadedCheckpoint> checkpoint;  // resuming: what it continues, until it has
+  const Clock::time_point start;               // shifted back by the wall time before a resume
   MarginScope margin;
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher;
@@ -129,6 +268,8 @@ struct SceneRun::Impl {
   std::vector<std::unique_ptr<RunOutput>> outputs;
   long planned = 0;
   long flown = 0;
+  long checkpoint_every = 0;  // steps; 0 = only when asked
+  long checkpointed = -1;     // the step of the last checkpoint written or resumed from
   bool failed = false;
   bool finished = false;
 };
@@ -168,6 +309,27 @@ long SceneRun::step(long steps) {
     m.stepOnce();
   }
   return done;
+}
+
+bool SceneRun::canCheckpoint() const {
+  const Impl& m = *impl_;
+  return recording() && !m.finished && !m.failed &&
+         !(m.scene.output.trajectory_every > 0 &&
+           m.scene.output.trajectory_format == TrajectoryFormat::kH5md);
+}
+
+void SceneRun::writeCheckpoint() {
+  Impl& m = *impl_;
+  if (!recording()) throw std::logic_error("SceneRun::writeCheckpoint: the run records nothing");
+  if (m.finished || m.failed) {
+    throw std::logic_error("SceneRun::writeCheckpoint: the run has finished or failed");
+  }
+  if (!canCheckpoint()) {
+    throw CheckpointError(
+        "checkpoints do not support an HDF5 trajectory yet (output.trajectory_format = "
+        "\"h5md\"): use \"csv\", or leave output.checkpoint_every at 0");
+  }
+  m.writeCheckpoint();
 }
 
 long SceneRun::stepsFlown() const {
@@ -242,12 +404,16 @@ RunResult runScene(const Scene& scene, const RunOptions& options) {
   const auto start = Clock::now();
   auto last_progress = start;
   while (run.stepsFlown() < steps) {
+    if (options.pause_after > 0 && run.stepsFlown() >= options.pause_after) break;
     if (run.step(1) == 0) break;  // RunOptions::stop
     if (options.progress && seconds(last_progress) >= 1.0) {
       options.progress({run.time(), steps * dt, seconds(start)});
       last_progress = Clock::now();
     }
   }
+  // Stopped early (a signal, or pause_after): the state goes into a checkpoint first, so the
+  // run can be resumed.
+  if (run.stepsFlown() < steps && run.canCheckpoint()) run.writeCheckpoint();
   const RunResult result = run.finish();
   if (options.progress && !result.interrupted) {
     options.progress({steps * dt, steps * dt, result.wall_seconds});
