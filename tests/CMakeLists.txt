@@ -126,7 +126,6 @@ foreach(case
     "scene_after_set|error: --set took \"scenes/quick.toml\" as an override \\(it has no '='\\), so no scene was given. put the scene file before --set|run;--set;social.boundary=0.4;scenes/quick.toml"
     "check_bad_scene|error: |check;scenes/quick.toml;--set;social.fov=400"
     "checkpoint_not_whole_steps|error: .*checkpoint_every: must be a whole number of steps \\(dt 0.005 s\\): use 0.005 or 0.01|run;scenes/quick.toml;--set;output.checkpoint_every=0.0071"
-    "checkpoint_h5md|error: .*checkpoint_every: does not work with an HDF5 trajectory yet|run;scenes/quick.toml;--set;output.checkpoint_every=1;output.trajectory_every=10;output.trajectory_format=\"h5md\""
     "resume_with_scene|error: --resume out continues the run in that folder with its own scene.toml. leave out the scene, --set, --seed and --out|run;scenes/quick.toml;--resume;out"
     "resume_not_a_run|error: --resume scenes: not a run folder \\(no scene.toml\\)|run;--resume;scenes"
     "delay_not_whole_substeps|error: --set social.perception_delay: \\[social\\] perception_delay: must be a whole number of substeps \\(dt 0.005 s\\): use 0.075 or 0.08|run;scenes/quick.toml;--set;social.perception_delay=0.076")

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "flock2/io/h5md_reader.hpp"
 #include "flock2/run/scene_run.hpp"
 #include "flock2/scene/scene_loader.hpp"
 #include "run/run_files.hpp"
@@ -67,17 +68,18 @@ class CheckpointTest : public ::testing::Test {
   }
   // The scene flown to 5 s on `threads` (runScene stops there with a checkpoint, as for an
   // interrupt), then resumed to the end on `resume_threads`.
-  static RunResult stopAndResume(const fs::path& dir, int threads, int resume_threads) {
+  static RunResult stopAndResume(const fs::path& dir, int threads, int resume_threads,
+                                 const std::vector<std::string>& sets = {}) {
     RunOptions first{dir, threads, {}};
     first.pause_after = 1000;
-    const RunResult stopped = runScene(testScene(), first);
+    const RunResult stopped = runScene(testScene(sets), first);
     EXPECT_TRUE(stopped.interrupted);
     EXPECT_EQ(stopped.steps, 1000);
     EXPECT_EQ(stopped.checkpoints, 1);
     EXPECT_TRUE(fs::exists(dir / kCheckpointFile));
     RunOptions second{dir, resume_threads, {}};
     second.resume = true;
-    const RunResult resumed = runScene(testScene(), second);
+    const RunResult resumed = runScene(testScene(sets), second);
     EXPECT_FALSE(resumed.interrupted);
     EXPECT_EQ(resumed.resumed_at, 1000);
     EXPECT_EQ(resumed.steps, 2000);
@@ -116,6 +118,53 @@ TEST_F(CheckpointTest, AResumedRunWritesTheSameFilesByteForByteOnTwoThreads) {
 
 TEST_F(CheckpointTest, ACheckpointOfOneThreadResumesOnTwo) {
   expectResumedLikePlain("resumed12", 1, 2);
+}
+
+TEST_F(CheckpointTest, AResumedHdf5TrajectoryHoldsTheSameFrames) {
+  const std::vector<std::string> h5md = {"output.trajectory_format=\"h5md\""};
+  const fs::path plain_h5 = scratch("plain-h5md"), dir = scratch("resumed-h5md");
+  runScene(testScene(h5md), {plain_h5, 1, {}});
+  stopAndResume(dir, 1, 1, h5md);
+  EXPECT_GE(expectSameFiles(plain_h5, dir, "trajectory.h5"), 12);  // the CSVs byte for byte
+  const H5mdReader a(plain_h5 / "trajectory.h5"), b(dir / "trajectory.h5");
+  // Measured here: even the HDF5 file's bytes are the same.
+  EXPECT_TRUE(slurp(plain_h5 / "trajectory.h5") == slurp(dir / "trajectory.h5"));
+  ASSERT_EQ(a.frames(), 21u);
+  ASSERT_EQ(b.frames(), a.frames());
+  EXPECT_EQ(b.steps(), a.steps());
+  EXPECT_EQ(b.times(), a.times());
+  FlockSnapshot x, y;
+  for (std::size_t k = 0; k < a.frames(); ++k) {
+    a.read(k, x), b.read(k, y);
+    EXPECT_TRUE(x.position == y.position && x.velocity == y.velocity &&
+                x.angular_velocity == y.angular_velocity)
+        << "frame " << k;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      ASSERT_TRUE(x.orientation[i].coeffs() == y.orientation[i].coeffs()) << "frame " << k;
+  }
+}
+
+TEST_F(CheckpointTest, AResumeFromAnOlderCheckpointCutsTheFilesBack) {
+  // As after a crash at 7.5 s with the last checkpoint at 5 s: the files hold rows and frames
+  // past the checkpoint, which the resumed run cuts off before it writes them again.
+  for (const bool h5md : {false, true}) {
+    std::vector<std::string> sets = {"output.checkpoint_every=5"};
+    if (h5md) sets.push_back("output.trajectory_format=\"h5md\"");
+    const fs::path dir = scratch(h5md ? "older-h5md" : "older"), plain_run = scratch("older-plain");
+    RunOptions first{dir, 1, {}};
+    first.pause_after = 1500;
+    runScene(testScene(sets), first);
+    fs::rename(dir / kPreviousCheckpointFile, dir / kCheckpointFile);  // back to 5 s
+    RunOptions second{dir, 1, {}};
+    second.resume = true;
+    EXPECT_EQ(runScene(testScene(sets), second).resumed_at, 1000);
+    runScene(testScene(sets), {plain_run, 1, {}});
+    EXPECT_GE(expectSameFiles(plain_run, dir, h5md ? "trajectory.h5" : ""), 12) << h5md;
+    if (h5md) {
+      const H5mdReader a(plain_run / "trajectory.h5"), b(dir / "trajectory.h5");
+      EXPECT_EQ(b.steps(), a.steps());
+    }
+  }
 }
 
 TEST_F(CheckpointTest, WritingCheckpointsChangesNoResult) {

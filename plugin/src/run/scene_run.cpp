@@ -313,9 +313,7 @@ long SceneRun::step(long steps) {
 
 bool SceneRun::canCheckpoint() const {
   const Impl& m = *impl_;
-  return recording() && !m.finished && !m.failed &&
-         !(m.scene.output.trajectory_every > 0 &&
-           m.scene.output.trajectory_format == TrajectoryFormat::kH5md);
+  return recording() && !m.finished && !m.failed;
 }
 
 void SceneRun::writeCheckpoint() {
@@ -323,11 +321,6 @@ void SceneRun::writeCheckpoint() {
   if (!recording()) throw std::logic_error("SceneRun::writeCheckpoint: the run records nothing");
   if (m.finished || m.failed) {
     throw std::logic_error("SceneRun::writeCheckpoint: the run has finished or failed");
-  }
-  if (!canCheckpoint()) {
-    throw CheckpointError(
-        "checkpoints do not support an HDF5 trajectory yet (output.trajectory_format = "
-        "\"h5md\"): use \"csv\", or leave output.checkpoint_every at 0");
   }
   m.writeCheckpoint();
 }

@@ -225,14 +225,6 @@ void checkScene(Scene& s, Context& ctx, SceneReaders& r) {
               social.label("perception_delay") + "must be a whole number of substeps (dt " +
                   fmt(s.simulation.dt) + " s): use " + fmt(lo) + " or " + fmt(hi));
   }
-  if (s.output.checkpoint_every > 0 && s.output.trajectory_every > 0 &&
-      s.output.trajectory_format == TrajectoryFormat::kH5md) {
-    const TableReader& output = t.at("output");
-    ctx.error(output.whereOf("checkpoint_every"),
-              output.label("checkpoint_every") +
-                  "does not work with an HDF5 trajectory yet (trajectory_format = \"h5md\"): "
-                  "use trajectory_format = \"csv\", or leave checkpoint_every at 0");
-  }
   // Checkpoints fall on whole steps, not rounded to one.
   const double checkpoint_steps = s.output.checkpoint_every / s.simulation.dt;
   if (std::abs(checkpoint_steps - std::round(checkpoint_steps)) > 1e-6) {

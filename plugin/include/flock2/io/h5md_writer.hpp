@@ -57,6 +57,13 @@ struct H5mdInfo {
 class H5mdWriter {
  public:
   H5mdWriter(const std::filesystem::path& path, std::size_t birds, const H5mdInfo& info);
+  /// Continues the trajectory an earlier run of `birds` birds wrote at `path` (its
+  /// `<path>.partial`, or `path` renamed back to that): every dataset of particles/`group` that
+  /// grows with the frames is cut back to `frames` frames (where the run stood at its
+  /// checkpoint) and frames are appended from there; the rest of the file is kept. Throws
+  /// CheckpointError when the file is missing, cannot be opened or holds fewer frames.
+  H5mdWriter(const std::filesystem::path& path, std::size_t birds, const std::string& group,
+             std::size_t frames);
   ~H5mdWriter();
   H5mdWriter(const H5mdWriter&) = delete;
   H5mdWriter& operator=(const H5mdWriter&) = delete;

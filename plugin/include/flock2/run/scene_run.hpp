@@ -126,8 +126,7 @@ class SceneRun {
   /// accumulated, and each streamed file's length after flushing it. Done by step() every
   /// output.checkpoint_every and by runScene() when stopped. Changes nothing the run computes.
   /// Nothing when this step's checkpoint is written already (or was resumed from).
-  /// Throws std::logic_error when not recording, after finish() or a non-finite stop;
-  /// CheckpointError when the scene writes an HDF5 trajectory (not supported yet).
+  /// Throws std::logic_error when not recording, after finish() or a non-finite stop.
   void writeCheckpoint();
   /// Whether writeCheckpoint() can be called now.
   bool canCheckpoint() const;

@@ -1,5 +1,7 @@
 // trajectory.csv or trajectory.h5 (output.trajectory_format): every bird's position, velocity,
 // orientation and angular velocity every output.trajectory_every steps from step 0.
+#include <optional>
+
 #include "flock2/io/csv_writer.hpp"
 #include "flock2/io/h5md_writer.hpp"
 #include "flock2/scene/scene_loader.hpp"
@@ -51,22 +53,35 @@ H5mdInfo h5mdInfo(const Scene& scene) {
   return info;
 }
 
+// Resuming, the file is opened by loadState(), which knows how many frames to keep.
 class H5mdTrajectoryOutput final : public RunOutput {
  public:
   explicit H5mdTrajectoryOutput(const RunContext& run)
       : every_(run.scene.output.trajectory_every),
-        h5_(run.options.out_dir / "trajectory.h5", std::size_t(run.scene.birdCount()),
-            h5mdInfo(run.scene)) {}
+        path_(run.options.out_dir / "trajectory.h5"),
+        birds_(std::size_t(run.scene.birdCount())) {
+    if (!run.resuming) h5_.emplace(path_, birds_, h5mdInfo(run.scene));
+  }
 
   void afterStep(const RunContext& run, long step) override {
     if (step % every_ != 0) return;
-    h5_.frame(step, step * run.dt, run.state(step));  // flushed: whole frames on disk
+    h5_->frame(step, step * run.dt, run.state(step));  // flushed: whole frames on disk
   }
-  void finish(const RunContext&) override { h5_.close(); }
+  void saveState(StateWriter& out) const override {
+    out.section("H5MD");
+    out.put(std::uint64_t(h5_->frames()));
+  }
+  void loadState(StateReader& in) override {
+    in.section("H5MD");
+    h5_.emplace(path_, birds_, H5mdInfo{}.group, std::size_t(in.get<std::uint64_t>()));
+  }
+  void finish(const RunContext&) override { h5_->close(); }
 
  private:
   long every_;
-  H5mdWriter h5_;
+  std::filesystem::path path_;
+  std::size_t birds_;
+  std::optional<H5mdWriter> h5_;
 };
 
 }  // namespace
