@@ -1,5 +1,7 @@
 #include "flock2/io/h5md_writer.hpp"
 
+#include "flock2/io/state_stream.hpp"
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -25,6 +27,9 @@ struct Element {
 }  // namespace
 
 struct H5mdWriter::Impl {
+  Impl(const std::filesystem::path& file, std::size_t n)
+      : path(file), partial(file.string() + ".partial"), birds(n), quaternions(4 * n) {}
+
   std::filesystem::path path, partial;
   std::size_t birds = 0;
   Handle file;
@@ -143,12 +148,8 @@ struct H5mdWriter::Impl {
 };
 
 H5mdWriter::H5mdWriter(const std::filesystem::path& path, std::size_t birds, const H5mdInfo& info)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_(std::make_unique<Impl>(path, birds)) {
   Impl& m = *impl_;
-  m.path = path;
-  m.partial = path.string() + ".partial";
-  m.birds = birds;
-  m.quaternions.resize(4 * birds);
   hdf5::QuietErrors quiet;
   if (info.deflate < 0 || info.deflate > 9) {
     throw std::invalid_argument(path.string() + ": deflate level " + std::to_string(info.deflate) +
@@ -247,6 +248,55 @@ H5mdWriter::H5mdWriter(const std::filesystem::path& path, std::size_t birds, con
     m.check(H5Dwrite(scene.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text),
             "parameters/scene");
   }
+  m.check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), "cannot flush");
+}
+
+H5mdWriter::H5mdWriter(const std::filesystem::path& path, std::size_t birds,
+                       const std::string& group, std::size_t frames)
+    : impl_(std::make_unique<Impl>(path, birds)) {
+  Impl& m = *impl_;
+  hdf5::QuietErrors quiet;
+  std::error_code ec;
+  if (!std::filesystem::exists(m.partial) && std::filesystem::exists(path)) {
+    std::filesystem::rename(path, m.partial, ec);
+    if (ec) throw std::runtime_error(path.string() + ": cannot reopen (" + ec.message() + ")");
+  }
+  m.file = Handle(H5Fopen(m.partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+  if (!m.file.valid()) {
+    throw CheckpointError(path.string() +
+                          " is missing or not HDF5: the trajectory cannot be continued from the "
+                          "checkpoint; run from the start");
+  }
+  const std::string base = "/particles/" + group + "/";
+  const auto open = [&](const std::string& name) {
+    return Handle(m.check(H5Dopen2(m.file.get(), (base + name).c_str(), H5P_DEFAULT), name.c_str()),
+                  H5Dclose);
+  };
+  m.position = {open("position/value"), 3};
+  m.velocity = {open("velocity/value"), 3};
+  m.orientation = {open("orientation/value"), 4};
+  m.angular_velocity = {open("angular_velocity/value"), 3};
+  m.step = open("position/step");  // every element's step and time are this one, hard-linked
+  m.time = open("position/time");
+  hsize_t have = 0;
+  {
+    Handle space(m.check(H5Dget_space(m.step.get()), "dataspace"), H5Sclose);
+    m.check(H5Sget_simple_extent_dims(space.get(), &have, nullptr), "dataspace");
+  }
+  if (have < frames) {
+    throw CheckpointError(path.string() + " has " + std::to_string(have) +
+                          " frames where the checkpoint expects at least " +
+                          std::to_string(frames) +
+                          ": the run's files were changed after it; run from the start");
+  }
+  for (const Element* e : {&m.position, &m.velocity, &m.orientation, &m.angular_velocity}) {
+    const hsize_t dims[3] = {hsize_t(frames), hsize_t(birds), e->columns};
+    m.check(H5Dset_extent(e->dataset.get(), dims), "cannot cut a dataset back");
+  }
+  const hsize_t dims = frames;
+  m.check(H5Dset_extent(m.step.get(), &dims), "cannot cut a dataset back");
+  m.check(H5Dset_extent(m.time.get(), &dims), "cannot cut a dataset back");
+  m.frames = frames;
   m.check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), "cannot flush");
 }
 

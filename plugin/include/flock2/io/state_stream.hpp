@@ -24,38 +24,41 @@ class CheckpointError : public std::runtime_error {
 class StateWriter {
  public:
   /// Starts a section: its four-character tag.
-  void section(const char (&tag)[5]) { bytes_.insert(bytes_.end(), tag, tag + 4); }
+  void section(const char (&tag)[5]) { append(tag, 4); }
   /// One trivially copyable value (a number, a POD struct), bit for bit.
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const unsigned char*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    append(&value, sizeof(T));
   }
   /// A vector of trivially copyable values: its length, then its elements.
   template <class T>
   void putVector(const std::vector<T>& values) {
     static_assert(std::is_trivially_copyable_v<T>);
-    put(std::uint64_t(values.size()));
-    const auto* p = reinterpret_cast<const unsigned char*>(values.data());
-    bytes_.insert(bytes_.end(), p, p + values.size() * sizeof(T));
+    putValues(values);
   }
   /// `count` values of a fixed-size vector type that is safe to copy byte for byte (Eigen's
   /// Vector3d, a quaternion): the count, then the bytes.
   template <class T>
   void putValues(const std::vector<T>& values) {
     put(std::uint64_t(values.size()));
-    const auto* p = reinterpret_cast<const unsigned char*>(values.data());
-    bytes_.insert(bytes_.end(), p, p + values.size() * sizeof(T));
+    append(values.data(), values.size() * sizeof(T));
   }
   /// A string: its length, then its bytes.
   void putString(const std::string& s) {
     put(std::uint64_t(s.size()));
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
+    append(s.data(), s.size());
   }
   const std::vector<unsigned char>& bytes() const { return bytes_; }
 
  private:
+  void append(const void* data, std::size_t size) {
+    if (size == 0) return;
+    const std::size_t at = bytes_.size();
+    bytes_.resize(at + size);
+    std::memcpy(bytes_.data() + at, data, size);
+  }
+
   std::vector<unsigned char> bytes_;
 };
 
