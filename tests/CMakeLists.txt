@@ -17,6 +17,7 @@ add_executable(flock2_tests
   analysis/spectrum_test.cpp
   io/csv_reader_test.cpp
   io/h5md_test.cpp
+  io/state_stream_test.cpp
   analysis/flock_clusters_test.cpp
   analysis/flock_border_test.cpp
   analysis/flock_spacing_test.cpp

@@ -106,8 +106,7 @@ class StateReader {
     }
     if (n > (size_ - at_) / sizeof(T)) need(std::size_t(-1), "a list");
     values.resize(std::size_t(n));
-    std::memcpy(values.data(), data_ + at_, std::size_t(n) * sizeof(T));
-    at_ += std::size_t(n) * sizeof(T);
+    copyOut(values.data(), std::size_t(n) * sizeof(T));
   }
   /// Reads what putValues() wrote into `values`, whose length it must have.
   template <class T>
@@ -118,8 +117,7 @@ class StateReader {
                             " entries where the scene has " + std::to_string(values.size()));
     }
     need(values.size() * sizeof(T), "a list");
-    std::memcpy(static_cast<void*>(values.data()), data_ + at_, values.size() * sizeof(T));
-    at_ += values.size() * sizeof(T);
+    copyOut(static_cast<void*>(values.data()), values.size() * sizeof(T));
   }
   std::string getString() {
     const auto n = get<std::uint64_t>();
@@ -147,6 +145,13 @@ class StateReader {
                             std::to_string(size_) + " while reading " + reading +
                             "; resume from the other checkpoint or run from the start");
     }
+  }
+  // Copies the next `size` bytes to `out` (checked by the caller); an empty list (whose data()
+  // may be null) copies nothing.
+  void copyOut(void* out, std::size_t size) {
+    if (size == 0) return;
+    std::memcpy(out, data_ + at_, size);
+    at_ += size;
   }
 
   const unsigned char* data_;
