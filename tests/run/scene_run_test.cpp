@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -370,6 +371,55 @@ TEST(SceneRunCollision, FlocksApartDoNotMixAndFlocksTogetherDo) {
   const std::vector<double> together = lastCollisionRow("[0.0, 60.0, 0.0]", 0.0, h2);
   EXPECT_GT(column(together, h2, "mixing_fraction"), 0.3);
   EXPECT_GT(column(together, h2, "overlap_m"), 2.0);
+}
+
+// The largest mixing fraction over a head-on collision of two balls of 300 birds (the density of
+// scenes/collide.toml, 60 m apart, 10 m/s toward each other, dt 3 ms, boundary term off), with
+// `model_line` set in [simulation].
+double peakHeadOnMixing(const std::string& model_line) {
+  std::string text = R"(
+[simulation]
+dt = 0.003
+duration = 6.0
+settle_time = 0.5
+seed = 1
+)" + model_line + R"(
+[world]
+min = [-100.0, 0.0, -150.0]
+max = [100.0, 150.0, 150.0]
+wrap = true
+[social]
+boundary = 0.0
+[output]
+final_state = false
+series_interval = 0.1
+)";
+  for (const char* side :
+       {"[0.0, 80.0, -30.0]\nheading = 90.0", "[0.0, 80.0, 30.0]\nheading = -90.0"}) {
+    text += std::string("[[flock]]\ncount = 300\nshape = \"ball\"\nradius = 19.6\nspeed = 10.0\n") +
+            "center = " + side + "\n";
+  }
+  const fs::path dir = scratch("head-on");
+  runScene(parseScene(text, "head-on.toml"), {dir, 1, {}});
+  std::vector<std::string> header;
+  const auto rows = readCsv(dir / "series.csv", header);
+  fs::remove_all(dir);
+  double peak = 0;
+  for (const auto& r : rows) peak = std::max(peak, column(r, header, "mixing_fraction"));
+  return peak;
+}
+
+// Not the paper's rebound (mixing below 0.05, README "Collision"; not met by any reading here):
+// what this checks is the measured ordering of section 3.4's two models, the default Flock2
+// reading interpenetrating less than the Reynolds baseline (0.34 against 0.42 at this size,
+// 0.31-0.36 against 0.41-0.43 over seeds 1-4), and both flocks meeting at all.
+TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
+  const double flock2 = peakHeadOnMixing("");
+  const double reynolds = peakHeadOnMixing("model = \"reynolds\"");
+  std::printf("[measured] head-on, 2 x 300 birds: peak mixing Flock2 %.3f, Reynolds %.3f\n", flock2,
+              reynolds);
+  EXPECT_GT(reynolds, 0.2);  // they meet
+  EXPECT_LT(flock2, reynolds - 0.03);
 }
 
 }  // namespace
