@@ -7,9 +7,10 @@
 # resident memory (GNU time) and wall time, so memory that grows with run length shows.
 #   ./tools/longrun-check.sh [--scene FILE] [--duration S] [--pieces K] [--birds N]
 #                            [--threads T] [--out DIR]
-# Defaults: scenes/stability-20k.toml (20,000 birds), 300 s as five 60 s pieces: about an hour
-# each way on 2 cores. The full simulated hour, for a machine that can run it (11-14 h each way
-# here): --duration 3600 --pieces 60. A small version: --birds 1000 --duration 20 --pieces 4.
+# Defaults: scenes/stability-20k.toml (20,000 birds), 300 s as five 60 s pieces: about 2.2 h
+# each way on 2 cores here (131 ms a step, measured 2026-12-17). The full simulated hour, for a
+# machine that can run it (about 26 h each way here): --duration 3600 --pieces 60. Smaller:
+# --duration 60 (about 30 min each way), or --birds 1000 --duration 20 --pieces 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scene=scenes/stability-20k.toml duration=300 pieces=5 birds="" threads=2 out=out/longrun
