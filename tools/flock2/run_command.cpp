@@ -203,13 +203,16 @@ int runCommand(const RunCommandOptions& o) {
       std::printf("done: %ld steps in %.1f s wall (%.2f ms per step, %.3g bird-steps/s)\n", r.steps,
                   r.wall_seconds, 1e3 * r.step_seconds / r.steps,
                   double(scene.birdCount()) * r.steps / r.step_seconds);
+      // The stages are timed by this process only: after a resume, over this piece's steps.
       const StageTimes& s = r.stages;
-      const double per = 1e3 / double(r.steps);
+      const long piece_steps = r.steps - r.resumed_at;
+      const double per = 1e3 / double(std::max(1L, piece_steps));
       std::printf(
-          "per step: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
+          "per step%s: Bullet %.2f ms, neighbours %.2f, perception %.2f, flight %.2f, "
           "gather+wrap %.2f ms\n",
-          per * (r.step_seconds - s.total()), per * s.neighbours, per * s.perceive, per * s.fly,
-          per * (s.gather + s.wrap));
+          r.resumed_at > 0 ? " (this piece)" : "",
+          per * (r.step_seconds - r.resumed_step_seconds - s.total()), per * s.neighbours,
+          per * s.perceive, per * s.fly, per * (s.gather + s.wrap));
     }
     std::printf(
         "at t = %.1f s: speed %.2f m/s, polarization %.3f, largest cluster %.3f, "

@@ -175,6 +175,7 @@ struct SceneRun::Impl {
     }
     in.get<double>();  // the wall time before, read ahead (wallBefore)
     in.get(result.step_seconds);
+    result.resumed_step_seconds = result.step_seconds;
     in.get(result.analysis_seconds);
     in.get(result.render_seconds);
     result.frames = long(in.get<std::int64_t>());

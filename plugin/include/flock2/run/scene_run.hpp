@@ -78,10 +78,11 @@ struct RunResult {
   long catches = 0;                             ///< predator catches over the run
   long strikes = 0;                             ///< predator strikes begun over the run
   long frames = 0;                              ///< PNG frames rendered (output.render)
-  long resumed_at = 0;            ///< the step the run was resumed at (0: flown from the start)
-  std::string resume_note;        ///< why an older checkpoint was resumed from, when one was
-  long checkpoints = 0;           ///< checkpoints written by this process
-  double checkpoint_seconds = 0;  ///< wall time spent writing them [s]
+  long resumed_at = 0;              ///< the step the run was resumed at (0: flown from the start)
+  double resumed_step_seconds = 0;  ///< step_seconds of the pieces before a resume [s]
+  std::string resume_note;          ///< why an older checkpoint was resumed from, when one was
+  long checkpoints = 0;             ///< checkpoints written by this process
+  double checkpoint_seconds = 0;    ///< wall time spent writing them [s]
   std::uint64_t checkpoint_bytes = 0;  ///< the size of the last one [bytes]
   double render_seconds = 0;           ///< wall time spent rendering and writing frames [s]
 };
