@@ -15,6 +15,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -129,6 +130,51 @@ double elapsed(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The reference row: copies of the flock's bodies (shape, mass, inertia, damping, transform,
+// velocities, filter) in a stock btDiscreteDynamicsWorld with Bullet's own serial stages and
+// world gravity, each held up by a constant lift of m g, so they fly straight on at their
+// speed. Returns the wall time per step [ms] of `steps` steps after 20 unmeasured ones, with
+// the forces applied before each step (as a user of a plain world would) inside the time.
+double stockBulletStep(btDiscreteDynamicsWorld& flock_world, float dt, int steps) {
+  constexpr btScalar kGravity = 9.81f;  // [m/s^2]
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+  world.setGravity(btVector3(0, -kGravity, 0));
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<btVector3> lift;
+  for (int i = 0; i < flock_world.getNumCollisionObjects(); ++i) {
+    const btRigidBody* b = btRigidBody::upcast(flock_world.getCollisionObjectArray()[i]);
+    if (b == nullptr || b->isStaticOrKinematicObject()) continue;
+    const btScalar mass = btScalar(1) / b->getInvMass();
+    btRigidBody::btRigidBodyConstructionInfo info(
+        mass, nullptr, const_cast<btCollisionShape*>(b->getCollisionShape()), b->getLocalInertia());
+    info.m_startWorldTransform = b->getWorldTransform();
+    info.m_linearDamping = b->getLinearDamping();
+    info.m_angularDamping = b->getAngularDamping();
+    auto copy = std::make_unique<btRigidBody>(info);
+    copy->setLinearVelocity(b->getLinearVelocity());
+    copy->setAngularVelocity(b->getAngularVelocity());
+    copy->setActivationState(DISABLE_DEACTIVATION);
+    const btBroadphaseProxy* proxy = b->getBroadphaseHandle();
+    world.addRigidBody(copy.get(), proxy->m_collisionFilterGroup, proxy->m_collisionFilterMask);
+    lift.emplace_back(0, mass * kGravity, 0);
+    bodies.push_back(std::move(copy));
+  }
+  const auto step = [&] {
+    for (std::size_t i = 0; i < bodies.size(); ++i) bodies[i]->applyCentralForce(lift[i]);
+    world.stepSimulation(dt, 1, dt);
+  };
+  for (int i = 0; i < 20; ++i) step();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < steps; ++i) step();
+  const double ms = 1e3 * elapsed(start) / steps;
+  for (auto& b : bodies) world.removeRigidBody(b.get());
+  return ms;
+}
+
 }  // namespace
 
 int runBench(const BenchOptions& o) {
@@ -170,6 +216,7 @@ int runBench(const BenchOptions& o) {
         btDbvtBroadphase broadphase;
         btSequentialImpulseConstraintSolver solver;
         ParallelDynamicsWorld world(&dispatcher, &broadphase, &solver, &config, threads);
+        world.setBypassEnabled(o.bypass);
         auto inst = addSceneToWorld(world, scene, threads);
         const float dt = float(scene.simulation.dt);
         for (int i = 0; i < o.settle_steps; ++i) world.stepSimulation(dt, 1, dt);
@@ -211,6 +258,13 @@ int runBench(const BenchOptions& o) {
             std::printf("      %-40s %8.3f\n", zone.c_str(), 1e3 * t / o.steps);
           }
         }
+        // The same bodies in a stock Bullet world, timed now so the machine's drift cancels.
+        const double stock = o.reference ? stockBulletStep(world, dt, o.steps) : 0.0;
+        if (o.reference) {
+          std::printf("%8s %7s %7d %9.2f %9.2f %11s %11s %9s %8s %13.3g   flock / stock = %.2f\n",
+                      "stock", layout.c_str(), n, stock, stock, "-", "-", "-", "-", 1e3 * n / stock,
+                      step / stock);
+        }
         std::fflush(stdout);
         if (csv) {
           csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin
@@ -218,6 +272,12 @@ int runBench(const BenchOptions& o) {
               << o.steps << ',' << step << ',' << bullet << ',' << neighbours << ',' << perception
               << ',' << flight << ',' << other << ',' << rate << ',' << peak << ',' << per_bird
               << '\n';
+          if (o.reference) {
+            csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin
+                << ",stock-bullet," << layout << ',' << n << ',' << o.settle_steps << ',' << o.steps
+                << ',' << stock << ',' << stock << ",0,0,0,0," << 1e3 * n / stock << ','
+                << peakMegabytes() << ",0\n";
+          }
         }
       }
   return 0;

@@ -118,6 +118,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench_cmd->add_flag("--bullet-zones", bench.bullet_zones,
                       "Also print Bullet's own stages (its BT_PROFILE zones), ms per step");
+  bench_cmd->add_flag("!--no-reference", bench.reference,
+                      "Skip the reference row (the same bodies in a stock "
+                      "btDiscreteDynamicsWorld, flying straight under constant forces)");
+  bench_cmd->add_flag("!--no-bypass", bench.bypass,
+                      "Run Bullet's own islands, solver and AABB update for every body (to "
+                      "measure what ParallelDynamicsWorld's free-body path saves)");
   bench_cmd->add_option("--models", bench.models, "flock2 and/or reynolds")
       ->check(CLI::IsMember({"flock2", "reynolds"}))
       ->capture_default_str();
