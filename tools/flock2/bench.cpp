@@ -135,13 +135,21 @@ double elapsed(std::chrono::steady_clock::time_point since) {
 // world gravity, each held up by a constant lift of m g, so they fly straight on at their
 // speed. Returns the wall time per step [ms] of `steps` steps after 20 unmeasured ones, with
 // the forces applied before each step (as a user of a plain world would) inside the time.
-double stockBulletStep(btDiscreteDynamicsWorld& flock_world, float dt, int steps) {
+// With `threads` > 0 the copies fly in a ParallelDynamicsWorld instead (what it alone buys).
+double stockBulletStep(btDiscreteDynamicsWorld& flock_world, float dt, int steps, int threads = 0) {
   constexpr btScalar kGravity = 9.81f;  // [m/s^2]
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+  std::unique_ptr<btDiscreteDynamicsWorld> owned;
+  if (threads > 0) {
+    owned = std::make_unique<ParallelDynamicsWorld>(&dispatcher, &broadphase, &solver, &config,
+                                                    threads);
+  } else {
+    owned = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
+  }
+  btDiscreteDynamicsWorld& world = *owned;
   world.setGravity(btVector3(0, -kGravity, 0));
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<btVector3> lift;
@@ -258,27 +266,32 @@ int runBench(const BenchOptions& o) {
             std::printf("      %-40s %8.3f\n", zone.c_str(), 1e3 * t / o.steps);
           }
         }
-        // The same bodies in a stock Bullet world, timed now so the machine's drift cancels.
+        // The same bodies in a stock Bullet world, and in a ParallelDynamicsWorld without the
+        // flock, timed now so the machine's drift cancels.
         const double stock = o.reference ? stockBulletStep(world, dt, o.steps) : 0.0;
-        if (o.reference) {
-          std::printf("%8s %7s %7d %9.2f %9.2f %11s %11s %9s %8s %13.3g   flock / stock = %.2f\n",
-                      "stock", layout.c_str(), n, stock, stock, "-", "-", "-", "-", 1e3 * n / stock,
-                      step / stock);
-        }
-        std::fflush(stdout);
+        const double alone = o.reference ? stockBulletStep(world, dt, o.steps, threads) : 0.0;
+        const auto reference_row = [&](const char* name, const char* csv_name, double ms,
+                                       const char* ratio, double value) {
+          std::printf("%8s %7s %7d %9.2f %9.2f %11s %11s %9s %8s %13.3g   %s = %.2f\n", name,
+                      layout.c_str(), n, ms, ms, "-", "-", "-", "-", 1e3 * n / ms, ratio, value);
+          if (!csv) return;
+          csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin
+              << ',' << csv_name << ',' << layout << ',' << n << ',' << o.settle_steps << ','
+              << o.steps << ',' << ms << ',' << ms << ",0,0,0,0," << 1e3 * n / ms << ','
+              << peakMegabytes() << ",0\n";
+        };
         if (csv) {
           csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin
               << ',' << model << ',' << layout << ',' << n << ',' << o.settle_steps << ','
               << o.steps << ',' << step << ',' << bullet << ',' << neighbours << ',' << perception
               << ',' << flight << ',' << other << ',' << rate << ',' << peak << ',' << per_bird
               << '\n';
-          if (o.reference) {
-            csv << date << ',' << kVersion << ",\"" << cpu << "\"," << threads << ',' << gDbvtMargin
-                << ",stock-bullet," << layout << ',' << n << ',' << o.settle_steps << ',' << o.steps
-                << ',' << stock << ',' << stock << ",0,0,0,0," << 1e3 * n / stock << ','
-                << peakMegabytes() << ",0\n";
-          }
         }
+        if (o.reference) {
+          reference_row("stock", "stock-bullet", stock, "flock / stock", step / stock);
+          reference_row("parallel", "parallel-world", alone, "parallel / stock", alone / stock);
+        }
+        std::fflush(stdout);
       }
   return 0;
 }

@@ -3,7 +3,10 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+
+#include <unistd.h>
 
 #include "analyze_command.hpp"
 #include "bench.hpp"
@@ -17,7 +20,22 @@
 #include "sweep_command.hpp"
 #include "waves_command.hpp"
 
+namespace {
+
+// OpenMP threads that wait by spinning collapse when another process shares the cores (a
+// 1,000-bird run beside a 2-thread run: 3.3x slower with libgomp's default spin, 1.6x with a
+// passive wait; README, Performance). libgomp reads OMP_WAIT_POLICY once, as it loads, so
+// unless the user chose a policy the command sets a passive one and starts itself again.
+void preferPassiveWait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  execv("/proc/self/exe", argv);  // returns only on failure: go on with libgomp's default
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  preferPassiveWait(argv);
   CLI::App app{"flock2: the Flock2 orientation-based flocking model (Hoetzlein 2024) on Bullet"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", std::string("flock2 ") + flock2::kVersion + " (commit " +
