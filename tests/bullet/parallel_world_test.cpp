@@ -1,8 +1,10 @@
 // ParallelDynamicsWorld against Bullet's own btDiscreteDynamicsWorld.
 #include "flock2/bullet/parallel_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -100,14 +102,17 @@ struct Parts {
 // and in a ParallelDynamicsWorld on `threads` threads, expects the same bytes and the same
 // touching count, and returns the parallel world's solver path counts. `touching` is the
 // reference's count of steps on which some body touched another.
-SolverPathCounts compareWithBullet(const Scene& scene, int threads, int steps, bool with_boxes,
-                                   int& touching) {
+SolverPathCounts compareWithBullet(
+    const Scene& scene, int threads, int steps, bool with_boxes, int& touching,
+    const std::function<void(btDiscreteDynamicsWorld&)>& configure = nullptr) {
   Parts a, b;
   Boxes boxes_a, boxes_b;
   btDiscreteDynamicsWorld plain(&a.dispatcher, &a.broadphase, &a.solver, &a.config);
+  if (configure) configure(plain);
   const auto reference =
       flyAndRecord(plain, scene, 1, steps, touching, with_boxes ? &boxes_a : nullptr);
   ParallelDynamicsWorld parallel(&b.dispatcher, &b.broadphase, &b.solver, &b.config, threads);
+  if (configure) configure(parallel);
   int touching_here = 0;
   const auto bytes =
       flyAndRecord(parallel, scene, threads, steps, touching_here, with_boxes ? &boxes_b : nullptr);
@@ -145,6 +150,21 @@ TEST(ParallelDynamicsWorld, BitIdenticalWhenNoBodyTouchesAnything) {
       compareWithBullet(parseScene(text, "inline.toml"), 2, kSteps, false, touching);
   EXPECT_EQ(touching, 0);
   EXPECT_EQ(paths.free, kSteps);
+}
+
+// A residual threshold (solver batches could stop at different iterations) or unsplit islands
+// (they also solve no-response contacts): every substep goes to Bullet's islands.
+TEST(ParallelDynamicsWorld, SolverSettingsTheFreePathCannotMatchFallBackToBullet) {
+  const Scene scene = parseScene(kScene, "inline.toml");
+  constexpr int kSteps = 40;
+  const std::function<void(btDiscreteDynamicsWorld&)> settings[] = {
+      [](btDiscreteDynamicsWorld& w) { w.getSolverInfo().m_leastSquaresResidualThreshold = 1e-6f; },
+      [](btDiscreteDynamicsWorld& w) { w.getSimulationIslandManager()->setSplitIslands(false); }};
+  for (const auto& configure : settings) {
+    int touching = 0;
+    const SolverPathCounts paths = compareWithBullet(scene, 2, kSteps, false, touching, configure);
+    EXPECT_EQ(paths.bullet, kSteps);
+  }
 }
 
 // With bodies that share an island (a box dropped on a box) and then fall asleep, the world

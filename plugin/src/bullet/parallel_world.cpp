@@ -1,5 +1,6 @@
 #include "flock2/bullet/parallel_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <LinearMath/btQuickprof.h>
 
 #include <omp.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstddef>
+#include <typeinfo>
 #include <utility>
 
 namespace flock2 {
@@ -141,15 +143,19 @@ void ParallelDynamicsWorld::updateAabbs() {
       hi[i].setMax(hi2);
     }
   };
+  if (computed_.size() < std::size_t(n)) computed_.resize(std::size_t(n));
+  std::uint8_t* computed = computed_.data();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (int i = 0; i < n; ++i) {
-    if (m_forceUpdateAllAabbs || objects[i]->isActive()) bounds(i);
+    computed[i] = m_forceUpdateAllAabbs || objects[i]->isActive();
+    if (computed[i] != 0) bounds(i);
   }
   // The broadphase in Bullet's order: tree updates, stage lists and new pairs are serial.
   btBroadphaseInterface* broadphase = getBroadphase();
   for (int i = 0; i < n; ++i) {
     btCollisionObject* o = objects[i];
     if (!(m_forceUpdateAllAabbs || o->isActive())) continue;
+    if (computed[i] == 0) bounds(i);  // woken by a pair callback during this loop
     if (o->isStaticObject() || (hi[i] - lo[i]).length2() < btScalar(1e12)) {
       broadphase->setAabb(o->getBroadphaseHandle(), lo[i], hi[i], m_dispatcher1);
     } else {
@@ -159,23 +165,38 @@ void ParallelDynamicsWorld::updateAabbs() {
 }
 
 ParallelDynamicsWorld::SolvePath ParallelDynamicsWorld::choosePath() {
+  // Bullet's own sequential-impulse solver exactly (a subclass may override what the free path
+  // does in its stead), solving island by island (unsplit islands also solve no-response
+  // contacts), stopping only at a zero residual (so batching islands changes nothing).
+  const btContactSolverInfo& info = getSolverInfo();
   if (!bypass_ || m_constraints.size() != 0 || anyContinuous() ||
-      m_constraintSolver->getSolverType() != BT_SEQUENTIAL_IMPULSE_SOLVER ||
-      (getSolverInfo().m_solverMode & SOLVER_RANDMIZE_ORDER) != 0) {
+      typeid(*m_constraintSolver) != typeid(btSequentialImpulseConstraintSolver) ||
+      !getSimulationIslandManager()->getSplitIslands() ||
+      info.m_leastSquaresResidualThreshold != 0 ||
+      (info.m_solverMode & SOLVER_RANDMIZE_ORDER) != 0) {
     return SolvePath::kBullet;
   }
-  // Every dynamic body awake and with mass, so Bullet's islands would neither sleep nor skip it.
-  const int bodies = m_nonStaticRigidBodies.size();
+  // Every moving object a rigid body the world integrates (in m_nonStaticRigidBodies), awake
+  // and with mass, so Bullet's islands would neither sleep nor skip it.
+  const int objects = m_collisionObjects.size();
   bool unusual = false;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(|| : unusual)
-  for (int i = 0; i < bodies; ++i) {
-    const btRigidBody* b = m_nonStaticRigidBodies[i];
-    if (b->isStaticOrKinematicObject()) continue;
-    const int state = b->getActivationState();
-    unusual =
-        unusual || (state != ACTIVE_TAG && state != DISABLE_DEACTIVATION) || b->getInvMass() == 0;
+  int moving_objects = 0, moving_listed = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(|| : unusual) \
+    reduction(+ : moving_objects)
+  for (int i = 0; i < objects; ++i) {
+    const btCollisionObject* o = m_collisionObjects[i];
+    if (o->isStaticOrKinematicObject()) continue;
+    const btRigidBody* b = btRigidBody::upcast(o);
+    const int state = o->getActivationState();
+    unusual = unusual || b == nullptr || (state != ACTIVE_TAG && state != DISABLE_DEACTIVATION) ||
+              b->getInvMass() == 0;
+    ++moving_objects;
   }
-  if (unusual) return SolvePath::kBullet;
+  const int bodies = m_nonStaticRigidBodies.size();
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : moving_listed)
+  for (int i = 0; i < bodies; ++i)
+    moving_listed += !m_nonStaticRigidBodies[i]->isStaticOrKinematicObject();
+  if (unusual || moving_objects != moving_listed) return SolvePath::kBullet;
   // Contact manifolds: each may join one dynamic rigid body to static geometry, once per body.
   if (in_contact_.size() < std::size_t(m_collisionObjects.size())) {
     in_contact_.resize(m_collisionObjects.size(), 0);
@@ -263,7 +284,7 @@ void ParallelDynamicsWorld::solveConstraints(btContactSolverInfo& solver_info) {
   }
   // The bodies in contact: Bullet's solver, one island per body, as its islands would give.
   ++path_counts_.with_contacts;
-  m_constraintSolver->prepareSolve(getNumCollisionObjects(), contact_manifolds_.size());
+  m_constraintSolver->prepareSolve(getNumCollisionObjects(), m_dispatcher1->getNumManifolds());
   m_constraintSolver->solveGroup(&contact_bodies_[0], contact_bodies_.size(),
                                  &contact_manifolds_[0], contact_manifolds_.size(), nullptr, 0,
                                  solver_info, m_debugDrawer, m_dispatcher1);

@@ -35,13 +35,19 @@ struct SolverPathCounts {
 /// Contract: the parallel paths run only while no non-static body has continuous collision
 /// detection on (a non-zero CCD motion threshold) and speculative contact restitution is off;
 /// otherwise a stage falls back to Bullet's own serial loop, whose sweep tests share the
-/// broadphase's ray stack. The free path also needs the solver to be Bullet's sequential-impulse
-/// solver without SOLVER_RANDMIZE_ORDER, every dynamic body awake (ACTIVE_TAG or
-/// DISABLE_DEACTIVATION) with a non-zero mass, and no kinematic body in a manifold; otherwise
-/// that substep uses Bullet's islands. Collision shapes' getAabb must be safe to call from
-/// several threads at once (Bullet's own shapes only read). On the free path the bodies' island
-/// tags are not refreshed (Bullet reads them only inside its island manager, which recomputes
-/// them whenever it runs). Flocks work in any btDiscreteDynamicsWorld; this one is only faster.
+/// broadphase's ray stack. The free path also needs the solver to be exactly Bullet's
+/// btSequentialImpulseConstraintSolver (not a subclass) without SOLVER_RANDMIZE_ORDER and with a
+/// zero residual threshold, split islands (Bullet's default), every moving collision object a
+/// rigid body added with addRigidBody, awake (ACTIVE_TAG or DISABLE_DEACTIVATION) and with a
+/// non-zero mass, and no kinematic body in a manifold; otherwise that substep uses Bullet's
+/// islands. Collision shapes' getAabb must be safe to call from several threads at once
+/// (Bullet's own shapes only read). What the free path leaves as it was, with no effect on the
+/// motion: the island tags (Bullet reads them only inside its island manager, which recomputes
+/// them whenever it runs), static and kinematic objects' companion ids and hit fractions, the
+/// bodies' update revision (Bullet's write-back bumps it by setting an unchanged transform),
+/// the solver's analytics, and the one-time "Overflow in AABB" debug-drawer warning. This file
+/// is compiled with -ffp-contract=off, so no fused multiply-add changes the solver's rounding.
+/// Flocks work in any btDiscreteDynamicsWorld; this one is only faster.
 class ParallelDynamicsWorld : public btDiscreteDynamicsWorld {
  public:
   /// The same arguments as btDiscreteDynamicsWorld, plus the thread count (>= 1).
@@ -94,6 +100,7 @@ class ParallelDynamicsWorld : public btDiscreteDynamicsWorld {
   std::vector<std::uint8_t> in_contact_;
   // AABBs computed in parallel before the serial broadphase update, by world array index.
   btAlignedObjectArray<btVector3> aabb_min_, aabb_max_;
+  std::vector<std::uint8_t> computed_;  // 1 where the parallel pass computed that AABB
 };
 
 }  // namespace flock2
