@@ -91,12 +91,12 @@ target_compile_options(flock2 PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_features(flock2 PUBLIC cxx_std_20)
 # The neighbour scan's comparisons vectorise only when the compiler may assume they do not
 # trap; nothing here enables floating-point traps, and the results are unchanged.
-# ParallelDynamicsWorld repeats the arithmetic of Bullet's solver for contact-free bodies; Debian's
-# library does not fuse multiply-adds, so neither may this file (bit-identity with Bullet).
-set_source_files_properties(src/bullet/parallel_world.cpp PROPERTIES COMPILE_OPTIONS
-                            -ffp-contract=off)
 set_source_files_properties(src/bullet/broadphase_neighbours.cpp PROPERTIES
   COMPILE_OPTIONS -fno-trapping-math)
+# ParallelDynamicsWorld repeats the arithmetic of Bullet's solver for contact-free bodies; Debian's
+# library does not fuse multiply-adds, so neither may this file (bit-identity with Bullet).
+set_source_files_properties(src/bullet/parallel_world.cpp PROPERTIES
+  COMPILE_OPTIONS -ffp-contract=off)
 # Where the project's own meshes are (the default bird and predator meshes of [render]).
 target_compile_definitions(flock2 PRIVATE FLOCK2_MESH_DIR="${PROJECT_SOURCE_DIR}/meshes")
 set_target_properties(flock2 PROPERTIES POSITION_INDEPENDENT_CODE ON)

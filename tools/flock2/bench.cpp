@@ -135,8 +135,10 @@ double elapsed(std::chrono::steady_clock::time_point since) {
 // world gravity, each held up by a constant lift of m g, so they fly straight on at their
 // speed. Returns the wall time per step [ms] of `steps` steps after 20 unmeasured ones, with
 // the forces applied before each step (as a user of a plain world would) inside the time.
-// With `threads` > 0 the copies fly in a ParallelDynamicsWorld instead (what it alone buys).
-double stockBulletStep(btDiscreteDynamicsWorld& flock_world, float dt, int steps, int threads = 0) {
+// With `threads` > 0 the copies fly in a ParallelDynamicsWorld instead (what it alone buys),
+// with its free-body path on or off as `bypass` says.
+double referenceStep(btDiscreteDynamicsWorld& flock_world, float dt, int steps, int threads = 0,
+                     bool bypass = true) {
   constexpr btScalar kGravity = 9.81f;  // [m/s^2]
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
@@ -144,8 +146,10 @@ double stockBulletStep(btDiscreteDynamicsWorld& flock_world, float dt, int steps
   btSequentialImpulseConstraintSolver solver;
   std::unique_ptr<btDiscreteDynamicsWorld> owned;
   if (threads > 0) {
-    owned = std::make_unique<ParallelDynamicsWorld>(&dispatcher, &broadphase, &solver, &config,
-                                                    threads);
+    auto parallel = std::make_unique<ParallelDynamicsWorld>(&dispatcher, &broadphase, &solver,
+                                                            &config, threads);
+    parallel->setBypassEnabled(bypass);
+    owned = std::move(parallel);
   } else {
     owned = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher, &broadphase, &solver, &config);
   }
@@ -268,8 +272,9 @@ int runBench(const BenchOptions& o) {
         }
         // The same bodies in a stock Bullet world, and in a ParallelDynamicsWorld without the
         // flock, timed now so the machine's drift cancels.
-        const double stock = o.reference ? stockBulletStep(world, dt, o.steps) : 0.0;
-        const double alone = o.reference ? stockBulletStep(world, dt, o.steps, threads) : 0.0;
+        const double stock = o.reference ? referenceStep(world, dt, o.steps) : 0.0;
+        const double alone =
+            o.reference ? referenceStep(world, dt, o.steps, threads, o.bypass) : 0.0;
         const auto reference_row = [&](const char* name, const char* csv_name, double ms,
                                        const char* ratio, double value) {
           std::printf("%8s %7s %7d %9.2f %9.2f %11s %11s %9s %8s %13.3g   %s = %.2f\n", name,

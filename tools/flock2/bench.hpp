@@ -17,8 +17,9 @@ struct BenchOptions {
   std::vector<std::string> layouts = {"sparse", "dense"};  ///< spawn densities (see bench.cpp)
   std::vector<std::string> models = {"flock2"};            ///< "flock2" and/or "reynolds"
   bool bullet_zones = false;  ///< also time Bullet's BT_PROFILE zones and print them per row
-  bool reference = true;      ///< also time the same bodies in a stock btDiscreteDynamicsWorld
-  bool bypass = true;         ///< ParallelDynamicsWorld's free-body solver path and parallel AABBs
+  bool reference =
+      true;            ///< also time the same bodies without the flock (stock and parallel world)
+  bool bypass = true;  ///< ParallelDynamicsWorld's free-body solver path and parallel AABBs
 };
 
 /// Runs the benchmark and prints a table. Returns the exit code.

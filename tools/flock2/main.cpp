@@ -137,11 +137,14 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--bullet-zones", bench.bullet_zones,
                       "Also print Bullet's own stages (its BT_PROFILE zones), ms per step");
   bench_cmd->add_flag("!--no-reference", bench.reference,
-                      "Skip the reference row (the same bodies in a stock "
-                      "btDiscreteDynamicsWorld, flying straight under constant forces)");
-  bench_cmd->add_flag("!--no-bypass", bench.bypass,
-                      "Run Bullet's own islands, solver and AABB update for every body (to "
-                      "measure what ParallelDynamicsWorld's free-body path saves)");
+                      "Skip the two reference rows (the same bodies flying straight under "
+                      "constant forces, without the flock, in a stock btDiscreteDynamicsWorld "
+                      "and in ParallelDynamicsWorld)");
+  bench_cmd->add_flag(
+      "!--no-bypass", bench.bypass,
+      "Run Bullet's own islands, solver and AABB update for every body (to "
+      "measure what ParallelDynamicsWorld's free-body path saves; the parallel reference row "
+      "too)");
   bench_cmd->add_option("--models", bench.models, "flock2 and/or reynolds")
       ->check(CLI::IsMember({"flock2", "reynolds"}))
       ->capture_default_str();

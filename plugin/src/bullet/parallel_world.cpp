@@ -169,7 +169,7 @@ ParallelDynamicsWorld::SolvePath ParallelDynamicsWorld::choosePath() {
   // does in its stead), solving island by island (unsplit islands also solve no-response
   // contacts), stopping only at a zero residual (so batching islands changes nothing).
   const btContactSolverInfo& info = getSolverInfo();
-  if (!bypass_ || m_constraints.size() != 0 || anyContinuous() ||
+  if (!bypass_ || m_constraints.size() != 0 ||
       typeid(*m_constraintSolver) != typeid(btSequentialImpulseConstraintSolver) ||
       !getSimulationIslandManager()->getSplitIslands() ||
       info.m_leastSquaresResidualThreshold != 0 ||
@@ -192,10 +192,16 @@ ParallelDynamicsWorld::SolvePath ParallelDynamicsWorld::choosePath() {
               b->getInvMass() == 0;
     ++moving_objects;
   }
+  // The world's body list: every moving object in it, and none with CCD (anyContinuous()).
   const int bodies = m_nonStaticRigidBodies.size();
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : moving_listed)
-  for (int i = 0; i < bodies; ++i)
-    moving_listed += !m_nonStaticRigidBodies[i]->isStaticOrKinematicObject();
+  const bool continuous = getDispatchInfo().m_useContinuous;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(|| : unusual) \
+    reduction(+ : moving_listed)
+  for (int i = 0; i < bodies; ++i) {
+    const btRigidBody* b = m_nonStaticRigidBodies[i];
+    moving_listed += !b->isStaticOrKinematicObject();
+    unusual = unusual || (continuous && b->getCcdSquareMotionThreshold() != 0);
+  }
   if (unusual || moving_objects != moving_listed) return SolvePath::kBullet;
   // Contact manifolds: each may join one dynamic rigid body to static geometry, once per body.
   if (in_contact_.size() < std::size_t(m_collisionObjects.size())) {
