@@ -35,6 +35,19 @@ TEST(Avoidance, TurnsAwayScaledByOneOverDistance) {
   EXPECT_NEAR(above.pitch, -0.02 / 0.2 * kHalfPi, 1e-12);
 }
 
+TEST(Avoidance, TheInverseSquareFalloffEqualsTheInverseAtOneMetre) {
+  constexpr auto kSquare = AvoidFalloff::kInverseSquare;
+  // At 1 m both laws give k_avoid times the 90-degree bearing.
+  EXPECT_NEAR(avoidanceTerm(kLevelEast, Vec3(0, 0, 1), 0.02, 1.0, kSquare).yaw,
+              avoidanceTerm(kLevelEast, Vec3(0, 0, 1), 0.02, 1.0).yaw, 1e-15);
+  // At 2.5 m the square law is 1/6.25, the paper's 1/2.5.
+  EXPECT_NEAR(avoidanceTerm(kLevelEast, Vec3(0, 0, 2.5), 0.02, 1.0, kSquare).yaw,
+              -0.02 / 6.25 * kHalfPi, 1e-15);
+  // Under the author's 1 m floor a bird 0.5 m away counts as 1 m away.
+  EXPECT_NEAR(avoidanceTerm(kLevelEast, Vec3(0, 0.5, 0), 0.02, 1.0, kSquare).pitch,
+              -0.02 * kHalfPi, 1e-15);
+}
+
 TEST(Alignment, TurnsTowardTheNeighboursHeading) {
   EXPECT_NEAR(alignmentTerm(kLevelEast, Vec3(10, 0, 0), 0.6).yaw, 0.0, 1e-12);
   EXPECT_NEAR(alignmentTerm(kLevelEast, Vec3(10, 0, 10), 0.6).yaw, 0.6 * kHalfPi / 2, 1e-12);

@@ -137,6 +137,10 @@ void socialKeys(V& v, Scene& s) {
   v.number("avoid_radius", p.avoid_radius, atLeast(0), "m",
            "avoid the nearest visible bird only when closer than this; 0 = at any distance "
            "(paper eqs. 8-9; the author's safe_radius: 2)");
+  v.choice("avoid_falloff", p.avoid_falloff,
+           "how the avoidance weight falls with the distance d [m] to the nearest visible bird: "
+           "\"inverse\", k_avoid/max(d, avoid_floor) (paper eqs. 8-9), or \"inverse_square\", "
+           "k_avoid/max(d, avoid_floor)^2 (the author's program, with avoid_floor 1)");
   v.choice("boundary_centroid", p.boundary_centroid,
            "where a peripheral bird steers: the flock centroid C (paper section 2.6), the "
            "centroid of the birds it sees within R (ours) or of its k nearest visible birds "

@@ -29,6 +29,8 @@ FLOCK2_NAMES(TargetReading, {TargetReading::kLiteral, "literal"},
              {TargetReading::kIntegrating, "integrating"})
 FLOCK2_NAMES(BoundaryCentroid, {BoundaryCentroid::kFlock, "flock"},
              {BoundaryCentroid::kVisible, "visible"}, {BoundaryCentroid::kNeighbours, "neighbours"})
+FLOCK2_NAMES(AvoidFalloff, {AvoidFalloff::kInverse, "inverse"},
+             {AvoidFalloff::kInverseSquare, "inverse_square"})
 FLOCK2_NAMES(BoundaryWeight, {BoundaryWeight::kCount, "count"},
              {BoundaryWeight::kCentrality, "centrality"})
 FLOCK2_NAMES(BearingFrame, {BearingFrame::kBody, "body"}, {BearingFrame::kMotion, "motion"},

@@ -148,7 +148,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       const auto& list = nb.nearest[i];
       const Vec3 to_nearest = box_.displacement(pos, s.position[list[0]]);
       if (!(p.avoid_radius > 0) || to_nearest.squaredNorm() < p.avoid_radius * p.avoid_radius) {
-        add(avoidanceTerm(q, to_nearest, p.avoid, p.avoid_floor));
+        add(avoidanceTerm(q, to_nearest, p.avoid, p.avoid_floor, p.avoid_falloff));
       }
       Vec3 mean_velocity = Vec3::Zero(), mean_offset = Vec3::Zero();
       for (int m = 0; m < k; ++m) {

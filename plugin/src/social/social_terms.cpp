@@ -22,9 +22,11 @@ TurnDemand scaled(TurnDemand d, double k) {
 }
 }  // namespace
 
-TurnDemand avoidanceTerm(const Quat& q, const Vec3& to_nearest, double k_avoid, double floor) {
-  const double d = to_nearest.norm();
-  return scaled(seenFrom(q, to_nearest), -k_avoid / std::max(d, floor));
+TurnDemand avoidanceTerm(const Quat& q, const Vec3& to_nearest, double k_avoid, double floor,
+                         AvoidFalloff falloff) {
+  const double d = std::max(to_nearest.norm(), floor);
+  const double weight = falloff == AvoidFalloff::kInverseSquare ? 1.0 / (d * d) : 1.0 / d;
+  return scaled(seenFrom(q, to_nearest), -k_avoid * weight);
 }
 
 TurnDemand alignmentTerm(const Quat& q, const Vec3& mean_velocity, double k_align) {

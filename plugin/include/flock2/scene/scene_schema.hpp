@@ -30,6 +30,7 @@ std::span<const NamedValue<RenderColour>> names(RenderColour);
 std::span<const NamedValue<CameraMode>> names(CameraMode);
 std::span<const NamedValue<TargetReading>> names(TargetReading);
 std::span<const NamedValue<BoundaryCentroid>> names(BoundaryCentroid);
+std::span<const NamedValue<AvoidFalloff>> names(AvoidFalloff);
 std::span<const NamedValue<BoundaryWeight>> names(BoundaryWeight);
 std::span<const NamedValue<BearingFrame>> names(BearingFrame);
 std::span<const NamedValue<TargetRule>> names(TargetRule);

@@ -28,6 +28,13 @@ enum class BearingFrame {
   kFlow,
 };
 
+/// How the avoidance weight falls with the distance d to the nearest bird
+/// (SocialParams::avoid_falloff).
+enum class AvoidFalloff {
+  kInverse,        ///< k_avoid / max(d, floor), d in m (paper eqs. 8-9)
+  kInverseSquare,  ///< k_avoid / max(d, floor)^2, d in m (the author's program)
+};
+
 /// How strongly a bird counts as peripheral (SocialParams::boundary_weight).
 enum class BoundaryWeight {
   kCount,       ///< k_bound (B - n_i)/B while n_i < B (paper eq. 20)
@@ -51,6 +58,10 @@ struct SocialParams {
   /// distance (paper eqs. 8-9 as written). The author's program: safe_radius 2 m
   /// (docs/design.md, "The author's program").
   double avoid_radius = 0.0;
+  /// How the avoidance weight falls with distance: 1/d (paper eqs. 8-9, the default) or 1/d^2
+  /// (the author's program, whose weight is 1/clamp(d^2, 1 m^2, 100 m^2); with avoid_floor 1 m
+  /// the two agree within R = 10 m). Both equal k_avoid at d = 1 m.
+  AvoidFalloff avoid_falloff = AvoidFalloff::kInverse;
   /// Where the peripheral boundary term (paper eqs. 20-22) steers: the flock centroid C
   /// (the paper, the default) or the centroid of the birds this bird sees within R (ours, after
   /// Hildenbrandt 2010's local centrality; over three seeds it gathered fewer birds than C,

@@ -3,6 +3,7 @@
 
 #include "flock2/flight/attitude_controller.hpp"
 #include "flock2/flight/body_state.hpp"
+#include "flock2/social/social_params.hpp"
 
 namespace flock2 {
 
@@ -15,8 +16,10 @@ TurnDemand yawPitchOf(const Vec3& local_direction);
 TurnDemand seenFrom(const Quat& q, const Vec3& world_direction);
 
 /// Avoidance (eqs. 3-5): away from the nearest visible bird at world displacement
-/// `to_nearest`, weighted k_avoid / max(d, floor).
-TurnDemand avoidanceTerm(const Quat& q, const Vec3& to_nearest, double k_avoid, double floor);
+/// `to_nearest`, weighted k_avoid / max(d, floor) [d, floor in m], or k_avoid / max(d, floor)^2
+/// under AvoidFalloff::kInverseSquare.
+TurnDemand avoidanceTerm(const Quat& q, const Vec3& to_nearest, double k_avoid, double floor,
+                         AvoidFalloff falloff = AvoidFalloff::kInverse);
 
 /// Alignment (eqs. 6-8): toward the neighbours' mean velocity `mean_velocity`.
 TurnDemand alignmentTerm(const Quat& q, const Vec3& mean_velocity, double k_align);
