@@ -422,6 +422,40 @@ TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
   EXPECT_LT(flock2, reynolds - 0.03);
 }
 
+// The demo scene (scenes/quick.toml: 1,000 birds, random headings) flown 30 s under the reading
+// that gathers it, k_r 70 ms (the author's program's turn time constant) with the speed hold
+// (docs/murmuration/readings.md, "The speed hold with k_r 70 ms"). Measured, largest cluster over
+// 20-30 s: 0.95 / 0.75 / 0.85 (seeds 1-3), at 30 s 0.99 (seed 1); the default (k_r 0.25 s,
+// constant thrust) 0.43 / 0.63 / 0.56, so this checks the named reading, not the default.
+TEST(SceneRunMurmuration, AFastReactionWithTheSpeedHoldGathersTheDemoIntoOneFlock) {
+  const std::vector<std::string> set = {"simulation.duration=30.0", "flight.reaction_time=0.07",
+                                        "flight.cruise_hold_time=1.0", "output.final_state=false"};
+  const Scene scene = loadScene(fs::path(FLOCK2_SOURCE_DIR) / "scenes/quick.toml", set);
+  ASSERT_EQ(scene.flocks.at(0).count, 1000);
+  const fs::path dir = scratch("quick-gathers");
+  runScene(scene, {dir, 2, {}});
+  std::vector<std::string> header;
+  const auto rows = readCsv(dir / "series.csv", header);
+  fs::remove_all(dir);
+  ASSERT_FALSE(rows.empty());
+  double sum = 0;
+  int n = 0;
+  for (const auto& r : rows) {
+    if (column(r, header, "time_s") < 20.0) continue;
+    sum += column(r, header, "largest_cluster_fraction");
+    ++n;
+  }
+  ASSERT_GT(n, 0);
+  const double last = column(rows.back(), header, "largest_cluster_fraction");
+  std::printf(
+      "[measured] quick.toml, k_r 70 ms + speed hold: largest cluster %.3f at 30 s, "
+      "%.3f over 20-30 s\n",
+      last, sum / n);
+  EXPECT_NEAR(column(rows.back(), header, "time_s"), 30.0, 1e-6);
+  EXPECT_GE(last, 0.6);
+  EXPECT_GE(sum / n, 0.6);
+}
+
 }  // namespace
 }  // namespace flock2
 

@@ -117,8 +117,9 @@ void flightKeys(V& v, FlightParams& f, double& stall_angle_deg) {
 template <class V>
 void socialKeys(V& v, Scene& s) {
   SocialParams& p = s.social;
-  v.number("avoid", p.avoid, atLeast(0), "",
-           "k_avoid (App. A): away from the nearest visible bird, times 1/max(d, avoid_floor)");
+  v.number("avoid", p.avoid, atLeast(0), "m",
+           "k_avoid (App. A): away from the nearest visible bird, times 1/max(d, avoid_floor) "
+           "(m^2 under avoid_falloff \"inverse_square\")");
   v.number("align", p.align, atLeast(0), "",
            "k_align (App. A): toward the neighbours' mean velocity");
   v.number("cohesion", p.cohesion, atLeast(0), "",
@@ -136,10 +137,10 @@ void socialKeys(V& v, Scene& s) {
            "floor on d in the avoidance weight (ours: a body length)");
   v.number("avoid_radius", p.avoid_radius, atLeast(0), "m",
            "avoid the nearest visible bird only when closer than this; 0 = at any distance "
-           "(paper eqs. 8-9; the author's safe_radius: 2)");
+           "(paper eqs. 4-5; the author's safe_radius: 2)");
   v.choice("avoid_falloff", p.avoid_falloff,
            "how the avoidance weight falls with the distance d [m] to the nearest visible bird: "
-           "\"inverse\", k_avoid/max(d, avoid_floor) (paper eqs. 8-9), or \"inverse_square\", "
+           "\"inverse\", k_avoid/max(d, avoid_floor) (paper eqs. 4-5), or \"inverse_square\", "
            "k_avoid/max(d, avoid_floor)^2 (the author's program, with avoid_floor 1)");
   v.choice("boundary_centroid", p.boundary_centroid,
            "where a peripheral bird steers: the flock centroid C (paper section 2.6), the "

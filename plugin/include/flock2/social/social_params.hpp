@@ -31,7 +31,7 @@ enum class BearingFrame {
 /// How the avoidance weight falls with the distance d to the nearest bird
 /// (SocialParams::avoid_falloff).
 enum class AvoidFalloff {
-  kInverse,        ///< k_avoid / max(d, floor), d in m (paper eqs. 8-9)
+  kInverse,        ///< k_avoid / max(d, floor), d in m (paper eqs. 4-5)
   kInverseSquare,  ///< k_avoid / max(d, floor)^2, d in m (the author's program)
 };
 
@@ -46,7 +46,8 @@ enum class BoundaryWeight {
 /// says how their sum becomes the demand the bird turns at (demand / k_r). Strengths are
 /// dimensionless unless noted.
 struct SocialParams {
-  double avoid = 0.02;          ///< k_avoid, Appendix A: away from the nearest visible bird, x 1/d
+  /// k_avoid [m; m^2 under kInverseSquare], Appendix A: away from the nearest visible bird, x 1/d
+  double avoid = 0.02;
   double align = 0.60;          ///< k_align, Appendix A: toward the neighbours' mean velocity
   double cohesion = 0.004;      ///< k_cohes, Appendix A: toward the neighbours' centroid
   double boundary = 0.10;       ///< k_bound, Appendix A: toward the flock centroid, x (B - n_i)/B
@@ -55,10 +56,10 @@ struct SocialParams {
   /// bird at or under one body length avoids at the strength it has at one body length.
   double avoid_floor = 0.2;
   /// Avoidance acts only when the nearest visible bird is closer than this [m]; 0 = at any
-  /// distance (paper eqs. 8-9 as written). The author's program: safe_radius 2 m
+  /// distance (paper eqs. 4-5 as written). The author's program: safe_radius 2 m
   /// (docs/design.md, "The author's program").
   double avoid_radius = 0.0;
-  /// How the avoidance weight falls with distance: 1/d (paper eqs. 8-9, the default) or 1/d^2
+  /// How the avoidance weight falls with distance: 1/d (paper eqs. 4-5, the default) or 1/d^2
   /// (the author's program, whose weight is 1/clamp(d^2, 1 m^2, 100 m^2); with avoid_floor 1 m
   /// the two agree within R = 10 m). Both equal k_avoid at d = 1 m.
   AvoidFalloff avoid_falloff = AvoidFalloff::kInverse;
