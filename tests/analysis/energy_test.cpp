@@ -1,7 +1,7 @@
 // The energy analysis: level-flight powers, the residual formulas,
 // flock means, the Reynolds speed floor, and the work-rate balance.
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/analysis/energy.hpp"
+#include "flock2/bullet/turn_demand_source.hpp"
 
 #include <gtest/gtest.h>
 

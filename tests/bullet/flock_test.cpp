@@ -1,6 +1,6 @@
 // The flight model flown in Bullet: analytic checks of the physics.
-#include "flock2/bullet/turn_demand_source.hpp"
 #include "flock2/bullet/flock.hpp"
+#include "flock2/bullet/turn_demand_source.hpp"
 
 #include <gtest/gtest.h>
 

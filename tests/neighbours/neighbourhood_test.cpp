@@ -9,13 +9,13 @@ namespace {
 
 TEST(IsVisible, RadiusAndFieldOfViewAreInclusive) {
   const Vec3 f = Vec3::UnitX();
-  const double c = std::cos(0.5 * 290.0 * M_PI / 180);  // cos(145 deg)
-  EXPECT_TRUE(isVisible(f, Vec3(10, 0, 0), 100.0, 100.0, c));    // exactly at R
+  const double c = std::cos(0.5 * 290.0 * M_PI / 180);         // cos(145 deg)
+  EXPECT_TRUE(isVisible(f, Vec3(10, 0, 0), 100.0, 100.0, c));  // exactly at R
   EXPECT_FALSE(isVisible(f, Vec3(10.001, 0, 0), 100.02, 100.0, c));
-  EXPECT_FALSE(isVisible(f, Vec3(-5, 0, 0), 25.0, 100.0, c));     // dead behind: outside 290
-  EXPECT_TRUE(isVisible(f, Vec3(0, 0, 5), 25.0, 100.0, c));       // to the side
-  EXPECT_TRUE(isVisible(f, Vec3(-5, 0, 0), 25.0, 100.0, -1.0));   // fov 360 sees behind
-  EXPECT_TRUE(isVisible(f, Vec3::Zero(), 0.0, 100.0, c));         // same point counts
+  EXPECT_FALSE(isVisible(f, Vec3(-5, 0, 0), 25.0, 100.0, c));    // dead behind: outside 290
+  EXPECT_TRUE(isVisible(f, Vec3(0, 0, 5), 25.0, 100.0, c));      // to the side
+  EXPECT_TRUE(isVisible(f, Vec3(-5, 0, 0), 25.0, 100.0, -1.0));  // fov 360 sees behind
+  EXPECT_TRUE(isVisible(f, Vec3::Zero(), 0.0, 100.0, c));        // same point counts
 }
 
 TEST(InsertNearest, KeepsTheKNearestSortedWithTiesByIndex) {

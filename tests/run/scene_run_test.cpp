@@ -433,7 +433,7 @@ TEST(SceneRunMurmuration, AFastReactionWithTheSpeedHoldGathersTheDemoIntoOneFloc
   const Scene scene = loadScene(fs::path(FLOCK2_SOURCE_DIR) / "scenes/quick.toml", set);
   ASSERT_EQ(scene.flocks.at(0).count, 1000);
   const fs::path dir = scratch("quick-gathers");
-  runScene(scene, {dir, 2, {}});
+  runScene(scene, {dir, 1, {}});  // one thread: no OpenMP spinning beside other tests
   std::vector<std::string> header;
   const auto rows = readCsv(dir / "series.csv", header);
   fs::remove_all(dir);

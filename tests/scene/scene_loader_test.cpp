@@ -317,9 +317,10 @@ TEST(SceneLoader, BadObstaclesAndPredatorsNameTheProblem) {
   EXPECT_EQ(failure(base + "shape = \"mesh\"\n"),
             "test.toml:10:9: [obstacle 0] mesh: shape = \"mesh\" needs a mesh file "
             "(mesh = \"path/to/file.obj\")");
-  EXPECT_EQ(failure(base + "shape = \"sphere\"\nsize = [1.0, 2.0, 3.0]\n"),
-            "test.toml:11:8: [obstacle 0] size: does not apply to shape = \"sphere\" (only to shape = "
-            "\"box\")");
+  EXPECT_EQ(
+      failure(base + "shape = \"sphere\"\nsize = [1.0, 2.0, 3.0]\n"),
+      "test.toml:11:8: [obstacle 0] size: does not apply to shape = \"sphere\" (only to shape = "
+      "\"box\")");
   EXPECT_EQ(failure(base + "shape = \"capsule\"\nradius = 3.0\nheight = 4.0\n"),
             "test.toml:12:10: [obstacle 0] height: a capsule's height (caps included) must be at "
             "least 2 radius (6.0 m)");

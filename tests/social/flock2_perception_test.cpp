@@ -231,8 +231,8 @@ TEST(Flock2Perception, TheFlowFrameTakesOutTheAngleOfAttackAndKeepsTheRoll) {
   // neighbour flies parallel, 3 m ahead and 3 m above.
   Fixture f({Vec3(0, 50, 0), Vec3(3, 53, 0)});
   const double alpha = 0.05, phi = 0.4;
-  f.snapshot.orientation[0] = Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())) *
-                              Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ()));
+  f.snapshot.orientation[0] =
+      Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ()));
   f.neighbours.count[0] = 1;
   f.neighbours.nearest[0][0] = 1;
   f.params.bearing_frame = BearingFrame::kFlow;

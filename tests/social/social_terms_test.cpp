@@ -16,8 +16,8 @@ const Quat kLevelEast = Quat::Identity();  // flying along +x, right is +z, up i
 
 TEST(YawPitch, OfLocalDirections) {
   EXPECT_NEAR(yawPitchOf(Vec3(1, 0, 0)).yaw, 0.0, 1e-12);
-  EXPECT_NEAR(yawPitchOf(Vec3(0, 0, 2)).yaw, kHalfPi, 1e-12);     // right
-  EXPECT_NEAR(yawPitchOf(Vec3(0, 3, 0)).pitch, kHalfPi, 1e-12);   // up
+  EXPECT_NEAR(yawPitchOf(Vec3(0, 0, 2)).yaw, kHalfPi, 1e-12);    // right
+  EXPECT_NEAR(yawPitchOf(Vec3(0, 3, 0)).pitch, kHalfPi, 1e-12);  // up
   EXPECT_NEAR(yawPitchOf(Vec3(-1, 0, 0)).yaw, std::numbers::pi, 1e-12);
   EXPECT_EQ(yawPitchOf(Vec3::Zero()).yaw, 0.0);
 }
@@ -44,8 +44,8 @@ TEST(Avoidance, TheInverseSquareFalloffEqualsTheInverseAtOneMetre) {
   EXPECT_NEAR(avoidanceTerm(kLevelEast, Vec3(0, 0, 2.5), 0.02, 1.0, kSquare).yaw,
               -0.02 / 6.25 * kHalfPi, 1e-15);
   // Under the author's 1 m floor a bird 0.5 m away counts as 1 m away.
-  EXPECT_NEAR(avoidanceTerm(kLevelEast, Vec3(0, 0.5, 0), 0.02, 1.0, kSquare).pitch,
-              -0.02 * kHalfPi, 1e-15);
+  EXPECT_NEAR(avoidanceTerm(kLevelEast, Vec3(0, 0.5, 0), 0.02, 1.0, kSquare).pitch, -0.02 * kHalfPi,
+              1e-15);
 }
 
 TEST(Alignment, TurnsTowardTheNeighboursHeading) {
@@ -60,11 +60,11 @@ TEST(Cohesion, TurnsTowardTheNeighboursCentroid) {
 }
 
 TEST(Boundary, FullWithNoNeighboursFadingToZeroAtB) {
-  EXPECT_DOUBLE_EQ(boundaryWeight(0, 20, 0.1), 0.1);   // none at all: full strength
+  EXPECT_DOUBLE_EQ(boundaryWeight(0, 20, 0.1), 0.1);  // none at all: full strength
   EXPECT_DOUBLE_EQ(boundaryWeight(10, 20, 0.1), 0.05);
   EXPECT_DOUBLE_EQ(boundaryWeight(20, 20, 0.1), 0.0);
   EXPECT_DOUBLE_EQ(boundaryWeight(25, 20, 0.1), 0.0);
-  EXPECT_DOUBLE_EQ(boundaryWeight(0, 0, 0.1), 0.0);    // B = 0: off
+  EXPECT_DOUBLE_EQ(boundaryWeight(0, 0, 0.1), 0.0);  // B = 0: off
   // The centroid is behind: the demand is the full half-turn, scaled.
   const TurnDemand back = boundaryTerm(kLevelEast, Vec3(-50, 0, 1e-9), 0, 20, 0.1);
   EXPECT_NEAR(std::abs(back.yaw), 0.1 * std::numbers::pi, 1e-6);

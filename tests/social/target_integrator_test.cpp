@@ -93,16 +93,17 @@ TEST(TargetIntegrator, AHeadingLeakDampsTheAlignmentLoopAsDocumented) {
     return std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta));
   };
   const double zeta = (1 / tau + 1 / k_r) / (2 * omega);  // 0.33
-  const double zeta_no_leak = (1 / k_r) / (2 * omega);     // 0.09
+  const double zeta_no_leak = (1 / k_r) / (2 * omega);    // 0.09
   const auto [psi, overshoot] = alignLoop(k, k_r, 0.005, 20.0, tau, step);
   const auto [psi_no_leak, overshoot_no_leak] = alignLoop(k, k_r, 0.005, 20.0, 0, step);
   EXPECT_NEAR(psi, step, 1e-9);  // still settles on the neighbours' heading
   EXPECT_NEAR(overshoot / step, overshootOf(zeta), 0.1 * overshootOf(zeta));
   EXPECT_NEAR(overshoot_no_leak / step, overshootOf(zeta_no_leak), 0.1 * overshootOf(zeta_no_leak));
-  std::printf("[measured] alignment loop, 2 degree step: overshoot %.3f of the step with a %.4f s "
-              "heading leak (linear theory, zeta %.2f: %.3f), %.3f without (zeta %.2f: %.3f)\n",
-              overshoot / step, tau, zeta, overshootOf(zeta), overshoot_no_leak / step,
-              zeta_no_leak, overshootOf(zeta_no_leak));
+  std::printf(
+      "[measured] alignment loop, 2 degree step: overshoot %.3f of the step with a %.4f s "
+      "heading leak (linear theory, zeta %.2f: %.3f), %.3f without (zeta %.2f: %.3f)\n",
+      overshoot / step, tau, zeta, overshootOf(zeta), overshoot_no_leak / step, zeta_no_leak,
+      overshootOf(zeta_no_leak));
 }
 
 }  // namespace

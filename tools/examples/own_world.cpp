@@ -51,10 +51,11 @@ int main(int argc, char** argv) {
   const flock2::FlockMetrics m = meter.measure(state, birds->boundaryActive());
   std::printf("own world: %zu birds + 1 tower + ground, %.2f s flown\n", birds->flock().size(),
               birds->flock().time());
-  std::printf("speed %.2f m/s, polarization %.3f, largest cluster %.3f, %d sub-flocks, "
-              "nearest neighbour %.2f m, boundary birds %.3f, lowest bird %.2f m\n",
-              m.mean_speed, m.polarization, m.largest_cluster_fraction, m.subflocks,
-              m.mean_nn_distance, m.boundary_fraction, m.min_height);
+  std::printf(
+      "speed %.2f m/s, polarization %.3f, largest cluster %.3f, %d sub-flocks, "
+      "nearest neighbour %.2f m, boundary birds %.3f, lowest bird %.2f m\n",
+      m.mean_speed, m.polarization, m.largest_cluster_fraction, m.subflocks, m.mean_nn_distance,
+      m.boundary_fraction, m.min_height);
   const bool ok = birds->flock().substeps() == steps;
   birds.reset();  // removes the birds and the ground before the world goes
   world.removeRigidBody(&tower);

@@ -17,7 +17,7 @@ struct AnalyzeOptions {
   std::string turn;          ///< --turn A:B: the turn window [s]; empty: found (turn_length)
   double turn_length = 3.0;  ///< --turn-length: length of the window searched for [s]
   double min_turn = 20.0;    ///< --min-turn: a turn of less than this is not judged [deg]
-  int event_min = 50;       ///< --event-min: splits and merges count parts of this many birds
+  int event_min = 50;        ///< --event-min: splits and merges count parts of this many birds
   int bins = 20;             ///< --bins: kymograph bins along the long axis
   bool quiet = false;        ///< no progress line
 };

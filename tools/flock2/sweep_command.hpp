@@ -8,13 +8,13 @@ namespace flock2::cli {
 
 /// Options of the sweep subcommand.
 struct SweepOptions {
-  std::string scene;               ///< the scene file
-  std::string vary;                ///< key=start:stop:step, e.g. social.fov=90:360:30
-  int repeat = 1;                  ///< seeds per value: the scene's seed, +1, ...
-  int jobs = 1;                    ///< runs at once
-  std::string out;                 ///< default out/<scene name>-sweep
-  std::vector<std::string> sets;   ///< --set overrides for every variant
-  bool jobs_only = false;          ///< write jobs.txt and slurm.sh, run nothing
+  std::string scene;              ///< the scene file
+  std::string vary;               ///< key=start:stop:step, e.g. social.fov=90:360:30
+  int repeat = 1;                 ///< seeds per value: the scene's seed, +1, ...
+  int jobs = 1;                   ///< runs at once
+  std::string out;                ///< default out/<scene name>-sweep
+  std::vector<std::string> sets;  ///< --set overrides for every variant
+  bool jobs_only = false;         ///< write jobs.txt and slurm.sh, run nothing
 };
 
 /// Runs every variant not yet finished (a variant is finished when its folder has summary.csv),

@@ -8,8 +8,12 @@
 
 namespace flock2::detail {
 
-inline Vec3 toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-inline Quat toEigen(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
+inline Vec3 toEigen(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+inline Quat toEigen(const btQuaternion& q) {
+  return Quat(q.w(), q.x(), q.y(), q.z());
+}
 inline btVector3 toBullet(const Vec3& v) {
   return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
 }

@@ -1,7 +1,7 @@
 #include "flock2/io/csv_reader.hpp"
 
-#include <limits>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 namespace flock2 {
