@@ -101,7 +101,7 @@ flock2_cli_test(cli.waves_small 0 ".*waves outputs complete"
 
 # An attitude servo too fast for its step is refused at load, naming dt, the bandwidth and the fix.
 flock2_cli_test(cli.exit2_attitude_too_fast_for_dt 2
-  "error: --set flight.attitude_bandwidth: \\[flight\\] attitude_bandwidth: 400.0 at dt 0.005 s \\(scenes/quick.toml:[0-9]+:[0-9]+\\) is too fast for the step to integrate: .*lower attitude_bandwidth below 32.6 or dt below 0.000408 s"
+  "error: --set flight.attitude_bandwidth: \\[flight\\] attitude_bandwidth: 400.0 at dt 0.005 s \\(scenes/quick.toml:[0-9]+:[0-9]+\\) is too fast for the step to integrate: .*lower attitude_bandwidth below 9.13 or dt below 0.000114 s"
   ${FLOCK2} run scenes/quick.toml --set flight.attitude_bandwidth=400)
 # An unstable scene stops with the bird, step, time and quantity that went non-finite, exit code
 # 1. (A servo with almost no damping, 0.02, passes the load's linear check but diverges through

@@ -38,7 +38,7 @@ TEST(DemandFromRotation, RightTurnAboutTheVertical) {
 }
 
 TEST(AttitudeTarget, LevelTrimNeedsNoChange) {
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   const BodyState s = levelAt(model.trimSpeed());
   const AttitudeTarget t = attitudeTarget(model, s, {}, Vec3::Zero(), kDt);
   EXPECT_FALSE(t.lift_limited);
@@ -51,7 +51,7 @@ TEST(AttitudeTarget, LevelTrimNeedsNoChange) {
 }
 
 TEST(AttitudeTarget, CoordinatedTurnBanksByAtanOfVOmegaOverG) {
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   const BodyState s = levelAt(10.0);
   const double yaw = 0.05;         // rad
   const double rate = yaw / 0.25;  // T / k_r = 0.2 rad/s
@@ -64,7 +64,7 @@ TEST(AttitudeTarget, CoordinatedTurnBanksByAtanOfVOmegaOverG) {
 }
 
 TEST(AttitudeTarget, HardTurnIsLiftLimitedButKeepsTheWeight) {
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   const BodyState s = levelAt(10.0);
   const AttitudeTarget t = attitudeTarget(model, s, {1.5, 0.0}, Vec3::Zero(), kDt);
   EXPECT_TRUE(t.lift_limited);
@@ -77,7 +77,7 @@ TEST(AttitudeTarget, HardTurnIsLiftLimitedButKeepsTheWeight) {
 }
 
 TEST(AttitudeTarget, WithoutPitchDemandAClimbLevelsOut) {
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   BodyState s;
   const double gamma = 0.2;  // climbing 11.5 degrees
   s.velocity = 10.0 * Vec3(std::cos(gamma), std::sin(gamma), 0);
@@ -89,7 +89,7 @@ TEST(AttitudeTarget, WithoutPitchDemandAClimbLevelsOut) {
 }
 
 TEST(StabilityTorque, SwingsTheBodyTowardTheAirflow) {
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   const BodyFrame f = BodyFrame::of(Quat::Identity());
   const Vec3 flow = Vec3(1, 0, 0.1).normalized();  // airflow 5.7 degrees to the right
   const Mat3 inertia = worldInertia(model, Quat::Identity());
@@ -99,7 +99,7 @@ TEST(StabilityTorque, SwingsTheBodyTowardTheAirflow) {
 }
 
 TEST(ControlTorque, DrivesTheBodyTowardTheTarget) {
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   const BodyState s = levelAt(10.0);
   AttitudeTarget t;
   t.orientation = Quat(Eigen::AngleAxisd(0.1, Vec3::UnitX())) * s.orientation;  // roll right
@@ -113,7 +113,7 @@ TEST(ControlTorque, DrivesTheBodyTowardTheTarget) {
 
 TEST(AttitudeTarget, TheTargetRateStaysBoundedAsTheAirspeedGoesToZero) {
   // A stalled bird (or one on the ground) at 1 cm/s: the rate a_perp / V would be ~1,000 rad/s.
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   for (const double speed : {0.01, 0.1, 0.5, 1.0}) {
     BodyState s = levelAt(speed);
     const AttitudeTarget t = attitudeTarget(model, s, {1.0, 0.5}, Vec3::Zero(), kDt);
@@ -131,7 +131,7 @@ TEST(AttitudeTarget, AVerticalAirflowSeenBellyFirstStillGivesAnAttitude) {
   // Falling flat at 3 m/s with the belly down: the airflow (from below) runs along the body's
   // up axis, and so does world up. The lift asked for is tiny, so the lift direction comes from
   // the fallback, which must not be parallel to the flow.
-  const FlightModel model{FlightParams{}};
+  const FlightModel model{appendixAFlightParams()};
   BodyState s;
   s.velocity = Vec3(0, -3, 0);
   s.orientation = Quat::Identity();  // forward +x, up +y
@@ -154,11 +154,11 @@ double oscillatorAfter(double w, double zeta, double dt, int steps) {
 }
 
 TEST(AttitudeStepCheck, TheLimitIsWhereTheSteppedServoStartsToGrow) {
-  FlightParams p;
+  FlightParams p = appendixAFlightParams();
   const FlightModel model(p);
   const AttitudeStepCheck c = attitudeStepCheck(model, kDt);
-  // Defaults: omega_n = 20 rad/s, and with the weathercock torque at 18 m/s (k_s 0.7, v_trim
-  // 10 m/s) the stiffest mode is 20 sqrt(1 + 0.7 * 1.8^2) = 36.2 rad/s.
+  // Appendix A's k_r 250 ms: omega_n = 20 rad/s, and with the weathercock torque at 18 m/s (k_s
+  // 0.7, v_trim 10 m/s) the stiffest mode is 20 sqrt(1 + 0.7 * 1.8^2) = 36.2 rad/s.
   EXPECT_NEAR(c.omega, 20 * std::sqrt(1 + 0.7 * std::pow(18.0 / model.trimSpeed(), 2)), 1e-9);
   EXPECT_TRUE(c.stable());
   EXPECT_NEAR(c.omega_dt, c.omega * kDt, 1e-12);

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # flock2 energy end to end on 200-bird versions of the three energy scenes: every output, and the
 # table's values against what the energy unit tests establish. Usage: check_energy.sh FLOCK2 SCENES OUT
+# Flown with Appendix A's flight law (k_r 250 ms, constant thrust k_power, no speed hold), under
+# which every bird stays inside the speed band, so that P_accel has its closed form.
 set -u
 flock2=$1 scenes=$2 out=$3
 rm -rf "$out"
 "$flock2" energy --scenes "$scenes" --out "$out" --quiet --threads 2 \
-  --set flock.0.count=200 simulation.duration=1.5 simulation.settle_time=0.5 > "$out.log" 2>&1 \
+  --set flock.0.count=200 simulation.duration=1.5 simulation.settle_time=0.5 \
+  flight.cruise_hold_time=0 flight.reaction_time=0.25 > "$out.log" 2>&1 \
   || { echo "FAIL: flock2 energy"; cat "$out.log"; exit 1; }
 for f in table.csv table.md fig5_pmech_vs_speed.png fig6_pturn_vs_speed.png \
     energy-flock2/energy_birds.csv energy-kinematic/energy.csv energy-reynolds/energy.csv; do

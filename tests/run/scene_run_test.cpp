@@ -102,7 +102,7 @@ std::uint64_t fingerprint(const std::string& bytes) {
 // The golden fingerprint of this suite's 500-bird, 6 s run (final_state.csv). A change that
 // alters the model's results on purpose updates it here and says so in CHANGELOG.md; a change
 // that was meant to leave results alone must not.
-constexpr std::uint64_t kGoldenFinalState = 0x52cac93315641564ull;
+constexpr std::uint64_t kGoldenFinalState = 0x82c4aca30a9a71aaull;
 
 TEST_F(SceneRunTest, TheFinalStateMatchesTheGoldenFingerprint) {
   const std::uint64_t got = fingerprint(slurp(one_ / "final_state.csv"));
@@ -422,14 +422,13 @@ TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
   EXPECT_LT(flock2, reynolds - 0.03);
 }
 
-// The demo scene (scenes/quick.toml: 1,000 birds, random headings) flown 30 s under the reading
-// that gathers it, k_r 70 ms (the author's program's turn time constant) with the speed hold
+// The demo scene (scenes/quick.toml: 1,000 birds, random headings) flown 30 s with the defaults,
+// k_r 70 ms (the author's program's turn time constant) with the speed hold
 // (docs/murmuration/readings.md, "The speed hold with k_r 70 ms"). Measured, largest cluster over
-// 20-30 s: 0.95 / 0.75 / 0.85 (seeds 1-3), at 30 s 0.99 (seed 1); the default (k_r 0.25 s,
-// constant thrust) 0.43 / 0.63 / 0.56, so this checks the named reading, not the default.
-TEST(SceneRunMurmuration, AFastReactionWithTheSpeedHoldGathersTheDemoIntoOneFlock) {
-  const std::vector<std::string> set = {"simulation.duration=30.0", "flight.reaction_time=0.07",
-                                        "flight.cruise_hold_time=1.0", "output.final_state=false"};
+// 20-30 s: 0.95 / 0.75 / 0.85 (seeds 1-3), at 30 s 0.99 (seed 1); Appendix A's flight law
+// (k_r 0.25 s, constant thrust; the default before stop 23) 0.43 / 0.63 / 0.56.
+TEST(SceneRunMurmuration, TheDemoGathersIntoOneFlock) {
+  const std::vector<std::string> set = {"simulation.duration=30.0", "output.final_state=false"};
   const Scene scene = loadScene(fs::path(FLOCK2_SOURCE_DIR) / "scenes/quick.toml", set);
   ASSERT_EQ(scene.flocks.at(0).count, 1000);
   const fs::path dir = scratch("quick-gathers");
@@ -448,7 +447,7 @@ TEST(SceneRunMurmuration, AFastReactionWithTheSpeedHoldGathersTheDemoIntoOneFloc
   ASSERT_GT(n, 0);
   const double last = column(rows.back(), header, "largest_cluster_fraction");
   std::printf(
-      "[measured] quick.toml, k_r 70 ms + speed hold: largest cluster %.3f at 30 s, "
+      "[measured] quick.toml: largest cluster %.3f at 30 s, "
       "%.3f over 20-30 s\n",
       last, sum / n);
   EXPECT_NEAR(column(rows.back(), header, "time_s"), 30.0, 1e-6);
@@ -472,6 +471,7 @@ TEST(SceneRun, ANonFiniteStopLeavesEveryOutputAtAWholeRow) {
 duration = 5.0
 settle_time = 0.5
 [flight]
+reaction_time = 0.25     # s, Appendix A: the blow-up below is timed for its 48 rad/s servo
 attitude_bandwidth = 12.0
 attitude_damping = 0.02
 [output]

@@ -43,7 +43,11 @@ TEST(SceneLoader, DefaultsAreTheAppendixAValues) {
   EXPECT_EQ(s.neighbours, 7);
   EXPECT_DOUBLE_EQ(s.field_of_view_deg, 290);
   EXPECT_DOUBLE_EQ(s.flight.thrust, 0.2373);
-  EXPECT_DOUBLE_EQ(s.flight.reaction_time, 0.25);
+  // The two flight defaults that differ from Appendix A (README, "Constants that differ"):
+  // k_r 70 ms instead of 250 ms, and the speed hold (tau 1 s) on.
+  EXPECT_DOUBLE_EQ(s.flight.reaction_time, 0.07);
+  EXPECT_DOUBLE_EQ(s.flight.cruise_hold_time, 1.0);
+  EXPECT_DOUBLE_EQ(appendixAFlightParams().reaction_time, 0.25);
   EXPECT_NEAR(s.neighbourParams().field_of_view, 290 * M_PI / 180, 1e-15);
 }
 

@@ -103,7 +103,7 @@ void flightKeys(V& v, FlightParams& f, double& stall_angle_deg) {
   v.number("cruise_speed", f.cruise_speed, above(0), "m/s",
            "v_cruise of the speed hold (the paper's v_init and trim speed)");
   v.number("reaction_time", f.reaction_time, above(0), "s",
-           "k_r (App. A): the bird turns at demand / k_r");
+           "k_r: the bird turns at demand / k_r (App. A 0.25; 0.07 the author's program)");
   v.number("dynamic_stability", f.dynamic_stability, atLeast(0), "",
            "k_s (App. A): restoring-torque stiffness / servo stiffness at trim");
   v.number("attitude_bandwidth", f.attitude_bandwidth, above(0), "",

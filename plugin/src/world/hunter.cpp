@@ -12,10 +12,10 @@
 namespace flock2 {
 
 FlightParams falconFlightParams() {
-  FlightParams f;
-  f.mass = 0.8;        // kg
-  f.wing_span = 1.0;   // m
-  f.wing_area = 0.12;  // m^2
+  FlightParams f = appendixAFlightParams();  // k_r 250 ms, no speed hold: the falcon's pace
+  f.mass = 0.8;                              // kg
+  f.wing_span = 1.0;                         // m
+  f.wing_area = 0.12;                        // m^2
   f.lift_coefficient_trim = 2.0 * f.mass * f.gravity / (f.air_density * 15.0 * 15.0 * f.wing_area);
   f.drag_coefficient_trim = f.lift_coefficient_trim / 8.0;                               // L/D 8
   f.thrust = 0.5 * f.air_density * 15.0 * 15.0 * f.wing_area * f.drag_coefficient_trim;  // N

@@ -54,19 +54,22 @@ struct FlightParams {
   /// Speed hold toward cruise_speed with this time constant [s]; 0 = off (the paper's thrust law:
   /// k_power inside the band). When on, the thrust gains m (v_cruise - v) / cruise_hold_time on
   /// top of the band's (floored at 0 in all), the speed control of Hildenbrandt et al. 2010
-  /// (tau about 1 s). Ours, a named option: a bird that keeps turning loses kinetic energy the
-  /// band's constant thrust does not give back.
-  double cruise_hold_time = 0.0;
+  /// (tau about 1 s). Ours, on by default since stop 23: a bird that keeps turning loses kinetic
+  /// energy the band's constant thrust does not give back (docs/murmuration/readings.md, stop 22).
+  double cruise_hold_time = 1.0;
   double cruise_speed = 10.0;  ///< v_cruise [m/s]: the paper's v_init and trim speed (section 3.1)
 
   // --- Attitude control (section 2.7 eqs. 17-19, Appendix A) ---
-  double reaction_time = 0.25;  ///< k_r [s], Appendix A: 250 ms to achieve a demanded turn
+  /// k_r [s]: time to achieve a demanded turn. Appendix A gives 250 ms; the default is 70 ms, the
+  /// turn time constant of the author's program that flew the paper's flocks (κ (180/π) = 0.0716
+  /// of the error per 5 ms step; docs/murmuration/readings.md, stop 21).
+  double reaction_time = 0.07;
   /// k_s, Appendix A (70 %). Here the stiffness of the aerodynamic restoring (weathercock)
   /// torque toward the direction of motion, as a fraction of the attitude servo's stiffness at
   /// trim dynamic pressure; it scales with dynamic pressure.
   double dynamic_stability = 0.7;
   /// Attitude servo natural frequency times k_r (ours: 5, so the body settles 5x faster than the
-  /// heading it follows: omega_n = 20 rad/s at k_r = 250 ms).
+  /// heading it follows: omega_n = 71 rad/s at k_r = 70 ms, 20 rad/s at 250 ms).
   double attitude_bandwidth = 5.0;
   double attitude_damping = 1.0;  ///< damping ratio zeta of the attitude servo (ours: critical)
   /// Gain of the path-levelling pitch demand, -level_gain * gamma added to the pitch demand
@@ -74,5 +77,14 @@ struct FlightParams {
   /// (docs/design.md, "The author's program"): with no pitch demand a bird flies level.
   double level_gain = 1.0;
 };
+
+/// The paper's Appendix A flight values taken literally: the defaults but for k_r 250 ms and
+/// no speed hold (the two defaults that differ from it; README, "Constants that differ").
+inline FlightParams appendixAFlightParams() {
+  FlightParams p;
+  p.reaction_time = 0.25;    // s, Appendix A
+  p.cruise_hold_time = 0.0;  // the paper's thrust law: k_power inside the band
+  return p;
+}
 
 }  // namespace flock2
