@@ -409,10 +409,11 @@ series_interval = 0.1
   return peak;
 }
 
-// Not the paper's rebound (mixing below 0.05, README "Collision"; not met by any reading here):
-// what this checks is the measured ordering of section 3.4's two models, the default Flock2
-// reading interpenetrating less than the Reynolds baseline (0.34 against 0.42 at this size,
-// 0.31-0.36 against 0.41-0.43 over seeds 1-4), and both flocks meeting at all.
+// Section 3.4 at 2 x 300 birds: the default mixes less than the Reynolds baseline, and under a
+// bound that Appendix A's flight law (k_r 250 ms, constant thrust) does not meet. Measured: the
+// default 0.129 (seed 1; 0.096-0.180 over seeds 1-4), Reynolds 0.42 (0.41-0.43), the old flight
+// law 0.343 (0.31-0.36). The paper's target (below 0.05) is met at the scene's size, 2 x 5,000
+// birds (README "Collision"), not at this one.
 TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
   const double flock2 = peakHeadOnMixing("");
   const double reynolds = peakHeadOnMixing("model = \"reynolds\"");
@@ -420,6 +421,7 @@ TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
               reynolds);
   EXPECT_GT(reynolds, 0.2);  // they meet
   EXPECT_LT(flock2, reynolds - 0.03);
+  EXPECT_LT(flock2, 0.25);
 }
 
 // The demo scene (scenes/quick.toml: 1,000 birds, random headings) flown 30 s with the defaults,
