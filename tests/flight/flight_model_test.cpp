@@ -52,7 +52,8 @@ TEST(FlightModel, ThrustIsRaisedBelowAndCutAboveTheSpeedBand) {
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 4.0), 2.0);
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 18.5), 0.5);
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 30.0), 0.0);
-  // The speed hold (on by default, off in the paper's law): + m (v_cruise - v) / (tau k_power), floored at 0.
+  // The speed hold (on by default, off in the paper's law): + m (v_cruise - v) / (tau k_power),
+  // floored at 0.
   p.cruise_hold_time = 1.0;
   EXPECT_DOUBLE_EQ(speedBandFactor(p, 10.0), 1.0);
   EXPECT_NEAR(speedBandFactor(p, 9.0), 1.0 + p.mass / p.thrust, 1e-12);

@@ -31,7 +31,7 @@ std::string failure(const std::string& text, std::vector<std::string> sets = {})
   return "";
 }
 
-TEST(SceneLoader, DefaultsAreTheAppendixAValues) {
+TEST(SceneLoader, DefaultsAreTheAppendixAValuesButTheFlightLaw) {
   const Scene s = parseScene(kMinimal, "test.toml");
   EXPECT_EQ(s.birdCount(), 10);
   EXPECT_DOUBLE_EQ(s.simulation.dt, 0.005);
