@@ -130,6 +130,52 @@ TEST(Flock, NinetyDegreeTurnCompletesBankedWithMomentumFromForcesOnly) {
   EXPECT_LT((dp - impulse).norm(), 1e-4 * dp.norm());
 }
 
+TEST(Flock, ASustainedLevelTurnBanksByAtanVOmegaOverGAndHoldsHeight) {
+  // The heading target kept 0.07 rad ahead of the heading for 30 s: a demanded turn rate of
+  // 0.07 / k_r = 1 rad/s, about what the default murmuration's birds turn at. A coordinated level
+  // turn at speed V and rate w banks by atan(V w / g) and needs lift m g / cos(bank); the
+  // controller must find it, so the bird neither sinks nor climbs.
+  testing::TestWorld w;
+  Flock flock(w.world, FlightParams{});
+  HeadingHold hold;
+  flock.setDemandSource(&hold);
+  // Low, since Bullet's float positions lose climbs of a few mm/s higher up.
+  flock.addBird({Vec3(0, 50, 0), Vec3(10, 0, 0)});
+  const double lead = 0.07;  // [rad]
+  const double g = flock.model().params().gravity;
+  double heading = 0, height_at_10s = 0;
+  double sum_rate = 0, sum_speed = 0, sum_bank = 0, sum_climb = 0;
+  int samples = 0;
+  for (int i = 0; i < 6000; ++i) {  // 30 s
+    hold.setTarget(0, heading + lead);
+    step(w);
+    const btVector3 v = flock.body(0).getLinearVelocity();
+    const double now = std::atan2(v.z(), v.x());
+    if (i >= 2000) {  // 10-30 s: past the roll-in
+      sum_rate += wrapAngle(now - heading) / kDt;
+      sum_speed += v.length();
+      sum_bank += bankAngleOf(BodyFrame::of(flock.snapshot().orientation[0]));
+      sum_climb += v.y();
+      ++samples;
+    } else {
+      height_at_10s = flock.body(0).getCenterOfMassPosition().y();
+    }
+    heading = now;
+  }
+  const double rate = sum_rate / samples, speed = sum_speed / samples;
+  const double bank = sum_bank / samples, climb = sum_climb / samples;
+  const double height_change = flock.body(0).getCenterOfMassPosition().y() - height_at_10s;
+  const double coordinated = std::atan(speed * rate / g);
+  std::printf(
+      "[measured] sustained turn 10-30 s: %.3f rad/s at %.3f m/s, bank %.2f deg (atan(V w / g) "
+      "%.2f), vertical speed %.4f m/s, height change %.3f m\n",
+      rate, speed, bank * kDeg, coordinated * kDeg, climb, height_change);
+  EXPECT_NEAR(rate, lead / flock.model().params().reaction_time, 0.02);
+  EXPECT_NEAR(bank, coordinated, 1.0 / kDeg);
+  EXPECT_LT(std::abs(climb), 0.01);  // m/s; the murmuration's birds sink 0.23-0.37 m/s
+  EXPECT_LT(std::abs(height_change), 0.2);
+}
+
 double speedAfterPitchDemand(double pitch, double seconds) {
   testing::TestWorld w;
   Flock flock(w.world, FlightParams{});
