@@ -6,7 +6,9 @@
 #include "flock2/bullet/demand_chain.hpp"
 #include "flock2/social/social_terms.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -332,6 +334,118 @@ TEST(Flock2Perception, UnderAVisionDelayABirdActsOnWhatItSawThatManySubstepsAgo)
       EXPECT_GT(demands[2].yaw, 0.01) << "it sees bird 1 to its right";
     EXPECT_NEAR(demands[0].yaw, left, 1e-12) << "bird 0 keeps its delay line";
   }
+}
+
+// Bird 0 with bird 1 as its one neighbour, only alignment on (k_align 0.6), with the lead
+// `lead_time` [s].
+Fixture aligningPair(double lead_time) {
+  Fixture f({Vec3(0, 50, 0), Vec3(5, 50, 2)});
+  f.neighbours.count[0] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  f.neighbours.visible[0] = 1;
+  f.params.align = 0.6;
+  f.params.align_lead_time = lead_time;
+  return f;
+}
+
+TEST(Flock2Perception, TheAlignmentLeadAddsTauOverDtTimesTheTermsChange) {
+  // Literal reading, so the demand is the sum itself. Bird 0's one neighbour turns from +x to
+  // 10 degrees right and back; with align_lead_time 0.01 s at dt 5 ms each demand is the term plus
+  // twice its change. The first substep has nothing to compare with, nor has the first substep
+  // after one without neighbours.
+  Fixture f = aligningPair(0.01);
+  Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+  perception.resize(2);
+  const Quat& q = f.snapshot.orientation[0];
+  const Vec3 straight(10, 0, 0);
+  const Vec3 turned(10 * std::cos(0.1745), 0, 10 * std::sin(0.1745));
+  const double a = alignmentTerm(q, straight, 0.6).yaw;  // 0
+  const double b = alignmentTerm(q, turned, 0.6).yaw;
+  ASSERT_GT(b, 0.1);
+  std::vector<TurnDemand> demands(2);
+  auto yawOfBird0 = [&](const Vec3& neighbour_velocity) {
+    f.snapshot.velocity[1] = neighbour_velocity;
+    perception.computeDemands({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, demands);
+    return demands[0].yaw;
+  };
+  EXPECT_NEAR(yawOfBird0(straight), a, 1e-12);
+  EXPECT_NEAR(yawOfBird0(turned), b + 2 * (b - a), 1e-12);
+  EXPECT_NEAR(yawOfBird0(turned), b, 1e-12);  // steady: no lead
+  EXPECT_NEAR(yawOfBird0(straight), a + 2 * (a - b), 1e-12);
+  f.neighbours.count[0] = 0;
+  EXPECT_EQ(yawOfBird0(turned), 0.0);  // no neighbours, no alignment
+  f.neighbours.count[0] = 1;
+  EXPECT_NEAR(yawOfBird0(turned), b, 1e-12);  // and no lead from before the gap
+}
+
+// Bird 0 flies level at heading psi (0 along +x, positive toward +z), turning kinematically at
+// demand / k_r; bird 1, its one neighbour, flies at heading 0. Only alignment acts, under the
+// integrating reading. Returns the largest overshoot past 0 [rad] over `seconds`, starting from
+// `psi0` at rest, and sets `settled` to the final heading.
+double alignmentOvershoot(double lead_time, double psi0, double seconds, double& settled) {
+  Fixture f = aligningPair(lead_time);
+  f.params.targets = TargetReading::kIntegrating;
+  Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+  perception.resize(2);
+  const double dt = 0.005, k_r = 0.07;
+  double psi = psi0, overshoot = 0;
+  std::vector<TurnDemand> demands(2);
+  for (long n = 0; n * dt < seconds; ++n) {
+    const Vec3 forward(std::cos(psi), 0, std::sin(psi));
+    f.snapshot.velocity[0] = 10 * forward;
+    f.snapshot.orientation[0] = levelOrientation(forward);
+    perception.computeDemands({f.snapshot, &f.neighbours, 0.0, dt, 1}, demands);
+    psi += demands[0].yaw * dt / k_r;
+    overshoot = std::max(overshoot, -psi);  // started at psi0 > 0, so overshooting is psi < 0
+  }
+  settled = psi;
+  return overshoot;
+}
+
+TEST(Flock2Perception, TheAlignmentLeadDampsTheIntegratingAlignmentLoopAsDocumented) {
+  // k_r psi'' + (1 + K tau_a) psi' + K psi = 0 with K = k_align / target_step = 120 /s and
+  // k_r = 70 ms: zeta 0.175 without the lead, 0.70 with tau_a = 25.5 ms. From rest the overshoot
+  // is exp(-pi zeta / sqrt(1 - zeta^2)): 57 % and 4.6 % (the 5 ms steps make the damping
+  // slightly larger).
+  auto overshootOf = [](double zeta) {
+    return std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta));
+  };
+  const double step = 2 * std::numbers::pi / 180;  // small: the target stays far from its limit
+  double settled = 0, settled_lead = 0;
+  const double without = alignmentOvershoot(0.0, step, 5.0, settled) / step;
+  const double with = alignmentOvershoot(0.0255, step, 5.0, settled_lead) / step;
+  std::printf(
+      "[measured] integrating alignment loop (k 0.6, k_r 70 ms), 2 degree offset: overshoot %.3f "
+      "without the lead (zeta 0.175: %.3f), %.3f with 25.5 ms (zeta 0.70: %.3f)\n",
+      without, overshootOf(0.175), with, overshootOf(0.70));
+  EXPECT_NEAR(settled, 0.0, 1e-6);
+  EXPECT_NEAR(settled_lead, 0.0, 1e-6);
+  EXPECT_NEAR(without, overshootOf(0.175), 0.1 * overshootOf(0.175));
+  EXPECT_LT(with, overshootOf(0.70));
+  EXPECT_GT(with, overshootOf(0.85));  // damped, not dead
+}
+
+TEST(Flock2Perception, ACheckpointCarriesTheAlignmentLead) {
+  // Two substeps, a checkpoint, then the neighbour turns: the restored perception leads by the
+  // change from the saved term, exactly as the original does.
+  Fixture f = aligningPair(0.0255);
+  Flock2Perception original(f.params, f.box, AltitudeLimits{});
+  original.resize(2);
+  std::vector<TurnDemand> demands(2), restored_demands(2);
+  const SubstepView view{f.snapshot, &f.neighbours, 0.0, 0.005, 1};
+  for (int k = 0; k < 2; ++k) original.computeDemands(view, demands);
+  StateWriter out;
+  original.saveState(out);
+  Flock2Perception restored(f.params, f.box, AltitudeLimits{});
+  restored.resize(2);
+  StateReader in(out.bytes().data(), out.bytes().size(), "test");
+  restored.loadState(in);
+  f.snapshot.velocity[1] = Vec3(9, 0, 3);
+  original.computeDemands(view, demands);
+  restored.computeDemands(view, restored_demands);
+  EXPECT_GT(std::abs(demands[0].yaw), 0.1);
+  EXPECT_EQ(demands[0].yaw, restored_demands[0].yaw);
+  EXPECT_EQ(demands[0].pitch, restored_demands[0].pitch);
 }
 
 }  // namespace

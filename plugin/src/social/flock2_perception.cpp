@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -10,6 +11,24 @@
 #include "flock2/social/social_terms.hpp"
 
 namespace flock2 {
+namespace {
+
+// A bird's last alignment term when it had no neighbours (so no lead on the next one).
+constexpr TurnDemand kNoAlignment{std::numeric_limits<double>::quiet_NaN(), 0.0};
+
+// The alignment term plus its lead, lead_steps = tau_a / dt times its change since `last`
+// (yaw change wrapped); `last` becomes the term.
+TurnDemand withLead(const TurnDemand& term, TurnDemand& last, double lead_steps) {
+  TurnDemand t = term;
+  if (!std::isnan(last.yaw)) {
+    t.yaw += lead_steps * wrapAngle(term.yaw - last.yaw);
+    t.pitch += lead_steps * (term.pitch - last.pitch);
+  }
+  last = term;
+  return t;
+}
+
+}  // namespace
 
 Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox& box,
                                    const AltitudeLimits& limits)
@@ -47,6 +66,7 @@ void Flock2Perception::saveState(StateWriter& out) const {
   out.putVector(targets_);
   out.putVector(delayed_);
   out.put(std::uint64_t(delay_slot_));
+  out.putVector(last_align_);
 }
 
 void Flock2Perception::loadState(StateReader& in) {
@@ -59,11 +79,13 @@ void Flock2Perception::loadState(StateReader& in) {
                           std::to_string(delay_slot_) + " of " +
                           std::to_string(params_.perception_delay_steps));
   }
+  in.getVector(last_align_, last_align_.size());
 }
 
 void Flock2Perception::resize(std::size_t birds) {
   boundary_active_.resize(birds, 0);
   if (params_.targets == TargetReading::kIntegrating) targets_.resize(birds, TargetState{});
+  if (params_.align_lead_time > 0) last_align_.resize(birds, kNoAlignment);
   // A bird added later has seen nothing yet: its delayed sums are zero.
   const std::size_t old_birds = params_.perception_delay_steps > 0
                                     ? delayed_.size() / std::size_t(params_.perception_delay_steps)
@@ -124,6 +146,9 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   // them.
   const bool centrality_used = p.boundary_weight == BoundaryWeight::kCentrality;
   const double view_cos = std::cos(0.5 * p.field_of_view);
+  const bool lead = p.align_lead_time > 0;
+  const double lead_steps = lead ? p.align_lead_time / view.dt : 0.0;
+  assert((!lead || last_align_.size() == s.size()) && "Flock2Perception::resize() was not called");
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -142,6 +167,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       sum.pitch += t.pitch;
     };
     const int k = nb.count[i];
+    if (lead && k == 0) last_align_[std::size_t(i)] = kNoAlignment;
     Vec3 unit_sum = Vec3::Zero();       // of the unit vectors to the k nearest (centrality)
     Vec3 to_neighbours = Vec3::Zero();  // mean offset to the k nearest
     if (k > 0) {
@@ -160,7 +186,8 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
           if (d > 0) unit_sum += offset / d;
         }
       }
-      add(alignmentTerm(q, mean_velocity / k, p.align));
+      const TurnDemand align = alignmentTerm(q, mean_velocity / k, p.align);
+      add(lead ? withLead(align, last_align_[std::size_t(i)], lead_steps) : align);
       to_neighbours = mean_offset / k;
       add(cohesionTerm(q, to_neighbours, p.cohesion));
     }

@@ -36,8 +36,9 @@ class Flock2Perception final : public TurnDemandSource {
   /// pitch held to +-90 degrees), once. Literal reading: that is the demand. Integrating: it is
   /// this substep's increment of the bird's targets, and the demand is the targets' offset.
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
-  /// Checkpoints: the integrating targets and the perception delay line (its sums and the slot
-  /// written next); what each substep recomputes (boundary flags, the centroid) is not kept.
+  /// Checkpoints: the integrating targets, the perception delay line (its sums and the slot
+  /// written next) and the last alignment terms (for align_lead_time); what each substep
+  /// recomputes (boundary flags, the centroid) is not kept.
   void saveState(StateWriter& out) const override;
   /// See saveState(); throws CheckpointError for another bird count or delay.
   void loadState(StateReader& in) override;
@@ -62,6 +63,9 @@ class Flock2Perception final : public TurnDemandSource {
   // The vision delay line: D substeps x birds sums, slot `delay_slot_` the oldest.
   std::vector<TurnDemand> delayed_;
   std::size_t delay_slot_ = 0;
+  // Per bird, the alignment term of the last substep (align_lead_time > 0 only); NaN yaw when
+  // there was none.
+  std::vector<TurnDemand> last_align_;
   Vec3 centroid_ = Vec3::Zero();
 };
 

@@ -52,6 +52,15 @@ struct SocialParams {
   double cohesion = 0.004;      ///< k_cohes, Appendix A: toward the neighbours' centroid
   double boundary = 0.10;       ///< k_bound, Appendix A: toward the flock centroid, x (B - n_i)/B
   double boundary_size = 20.0;  ///< B [birds], Appendix A; 0 turns the boundary term off
+  /// tau_a [s]: the alignment term gains tau_a times its own rate of change, so a bird aligns
+  /// with where the bearing to its neighbours' heading is going (a lead). 0 = off (the paper and
+  /// the author's program). Ours, a named option: under the integrating reading the alignment
+  /// loop k_r psi'' + psi' + K psi = 0 (K = k_align / target_step) becomes k_r psi'' +
+  /// (1 + K tau_a) psi' + K psi = 0, so zeta = (1 + K tau_a) / (2 sqrt(K k_r)): 0.175 without,
+  /// 0.70 at 25.5 ms for the defaults. Unlike a heading leak it damps only the relative motion:
+  /// a flock turning together, or a steady boundary pull, is not slowed (README, "The default's
+  /// birds roll in a limit cycle").
+  double align_lead_time = 0.0;
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.
   double avoid_floor = 0.2;
