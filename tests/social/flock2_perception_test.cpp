@@ -337,7 +337,8 @@ TEST(Flock2Perception, UnderAVisionDelayABirdActsOnWhatItSawThatManySubstepsAgo)
 }
 
 // Bird 0 with bird 1 as its one neighbour, only alignment on (k_align 0.6), with the lead
-// `lead_time` [s].
+// `lead_time` [s], under the integrating reading (the lead's); the heading target may lead by up
+// to 180 degrees, so the sums below are not clipped.
 Fixture aligningPair(double lead_time) {
   Fixture f({Vec3(0, 50, 0), Vec3(5, 50, 2)});
   f.neighbours.count[0] = 1;
@@ -345,37 +346,75 @@ Fixture aligningPair(double lead_time) {
   f.neighbours.visible[0] = 1;
   f.params.align = 0.6;
   f.params.align_lead_time = lead_time;
+  f.params.targets = TargetReading::kIntegrating;
+  f.params.integrator.max_heading_error = std::numbers::pi;
   return f;
 }
 
+// The increments bird 0 (which does not move) adds to its heading target, substep by substep:
+// each demand is the target's lead over the heading, so an increment is the change of the demand.
+struct IncrementProbe {
+  Fixture& f;
+  Flock2Perception perception;
+  std::vector<TurnDemand> demands;
+  double last = 0;
+  explicit IncrementProbe(Fixture& fixture)
+      : f(fixture), perception(fixture.params, fixture.box, AltitudeLimits{}), demands(2) {
+    perception.resize(2);
+  }
+  double next(const Vec3& neighbour_velocity) {
+    f.snapshot.velocity[1] = neighbour_velocity;
+    perception.computeDemands({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, demands);
+    const double increment = wrapAngle(demands[0].yaw - last);
+    last = demands[0].yaw;
+    return increment;
+  }
+};
+
 TEST(Flock2Perception, TheAlignmentLeadAddsTauOverDtTimesTheTermsChange) {
-  // Literal reading, so the demand is the sum itself. Bird 0's one neighbour turns from +x to
-  // 10 degrees right and back; with align_lead_time 0.01 s at dt 5 ms each demand is the term plus
-  // twice its change. The first substep has nothing to compare with, nor has the first substep
-  // after one without neighbours.
+  // Bird 0's one neighbour turns from +x to 10 degrees right and back; with align_lead_time
+  // 0.01 s at dt 5 ms each increment is the term plus twice its change. The first substep has
+  // nothing to compare with, nor has the first substep after one without neighbours.
   Fixture f = aligningPair(0.01);
-  Flock2Perception perception(f.params, f.box, AltitudeLimits{});
-  perception.resize(2);
+  IncrementProbe probe(f);
   const Quat& q = f.snapshot.orientation[0];
   const Vec3 straight(10, 0, 0);
   const Vec3 turned(10 * std::cos(0.1745), 0, 10 * std::sin(0.1745));
   const double a = alignmentTerm(q, straight, 0.6).yaw;  // 0
   const double b = alignmentTerm(q, turned, 0.6).yaw;
   ASSERT_GT(b, 0.1);
-  std::vector<TurnDemand> demands(2);
-  auto yawOfBird0 = [&](const Vec3& neighbour_velocity) {
-    f.snapshot.velocity[1] = neighbour_velocity;
-    perception.computeDemands({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, demands);
-    return demands[0].yaw;
-  };
-  EXPECT_NEAR(yawOfBird0(straight), a, 1e-12);
-  EXPECT_NEAR(yawOfBird0(turned), b + 2 * (b - a), 1e-12);
-  EXPECT_NEAR(yawOfBird0(turned), b, 1e-12);  // steady: no lead
-  EXPECT_NEAR(yawOfBird0(straight), a + 2 * (a - b), 1e-12);
+  EXPECT_NEAR(probe.next(straight), a, 1e-12);
+  EXPECT_NEAR(probe.next(turned), b + 2 * (b - a), 1e-12);
+  EXPECT_NEAR(probe.next(turned), b, 1e-12);  // steady: no lead
+  EXPECT_NEAR(probe.next(straight), a + 2 * (a - b), 1e-12);
   f.neighbours.count[0] = 0;
-  EXPECT_EQ(yawOfBird0(turned), 0.0);  // no neighbours, no alignment
+  EXPECT_NEAR(probe.next(turned), 0.0, 1e-12);  // no neighbours, no alignment
   f.neighbours.count[0] = 1;
-  EXPECT_NEAR(yawOfBird0(turned), b, 1e-12);  // and no lead from before the gap
+  EXPECT_NEAR(probe.next(turned), b, 1e-12);  // and no lead from before the gap
+  // The literal reading has no loop to damp: there the term is the paper's, without the lead.
+  Fixture literal = aligningPair(0.01);
+  literal.params.targets = TargetReading::kLiteral;
+  Flock2Perception plain(literal.params, literal.box, AltitudeLimits{});
+  plain.resize(2);
+  std::vector<TurnDemand> d(2);
+  literal.snapshot.velocity[1] = straight;
+  plain.computeDemands({literal.snapshot, &literal.neighbours, 0.0, 0.005, 1}, d);
+  literal.snapshot.velocity[1] = turned;
+  plain.computeDemands({literal.snapshot, &literal.neighbours, 0.0, 0.005, 1}, d);
+  EXPECT_NEAR(d[0].yaw, b, 1e-12);
+}
+
+TEST(Flock2Perception, TheAlignmentLeadSeesNoJumpWhenTheNeighboursHeadingPassesBehind) {
+  // The neighbour flies almost straight at bird 0, first 1 degree to one side of dead astern,
+  // then 1 degree to the other: the bearing's yaw goes from +179 to -179 degrees, a change of
+  // 2 degrees across the seam, not -358. The lead is 2 (tau_a / dt) times k_align times that.
+  Fixture f = aligningPair(0.01);
+  IncrementProbe probe(f);
+  const double deg = std::numbers::pi / 180;
+  const Vec3 left(10 * std::cos(179 * deg), 0, 10 * std::sin(179 * deg));
+  const Vec3 right(10 * std::cos(-179 * deg), 0, 10 * std::sin(-179 * deg));
+  EXPECT_NEAR(probe.next(left), 0.6 * 179 * deg, 1e-9);
+  EXPECT_NEAR(probe.next(right), 0.6 * (-179 * deg) + 2 * 0.6 * (2 * deg), 1e-9);
 }
 
 // Bird 0 flies level at heading psi (0 along +x, positive toward +z), turning kinematically at
@@ -443,7 +482,7 @@ TEST(Flock2Perception, ACheckpointCarriesTheAlignmentLead) {
   f.snapshot.velocity[1] = Vec3(9, 0, 3);
   original.computeDemands(view, demands);
   restored.computeDemands(view, restored_demands);
-  EXPECT_GT(std::abs(demands[0].yaw), 0.1);
+  EXPECT_GT(std::abs(demands[0].yaw), 0.5);  // the lead's share: without it about 0.19
   EXPECT_EQ(demands[0].yaw, restored_demands[0].yaw);
   EXPECT_EQ(demands[0].pitch, restored_demands[0].pitch);
 }

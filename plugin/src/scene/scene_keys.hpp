@@ -123,9 +123,10 @@ void socialKeys(V& v, Scene& s) {
   v.number("align", p.align, atLeast(0), "",
            "k_align (App. A): toward the neighbours' mean velocity");
   v.number("align_lead_time", p.align_lead_time, atLeast(0), "s",
-           "the alignment term gains this times its own rate of change, a lead that damps the "
-           "alignment loop (damping ratio 0.7 at 0.0255 with the defaults, 0.175 without) "
-           "without slowing a flock that turns together; 0 = off (the paper; ours)");
+           "integrating: the alignment term gains this times its own rate of change, a lead "
+           "that damps the alignment loop (damping ratio 0.7 at 0.0255 with the defaults, 0.175 "
+           "without) without slowing a flock that turns together; 0 = off (the paper and the "
+           "author's program; ours)");
   v.number("cohesion", p.cohesion, atLeast(0), "",
            "k_cohes (App. A): toward the neighbours' centroid");
   v.number("boundary", p.boundary, atLeast(0), "",

@@ -13,18 +13,21 @@
 namespace flock2 {
 namespace {
 
-// A bird's last alignment term when it had no neighbours (so no lead on the next one).
+// A bird's last alignment bearing when it had no neighbours (so no lead on the next one).
 constexpr TurnDemand kNoAlignment{std::numeric_limits<double>::quiet_NaN(), 0.0};
 
-// The alignment term plus its lead, lead_steps = tau_a / dt times its change since `last`
-// (yaw change wrapped); `last` becomes the term.
-TurnDemand withLead(const TurnDemand& term, TurnDemand& last, double lead_steps) {
-  TurnDemand t = term;
+// The alignment term k * bearing plus its lead, lead_steps = tau_a / dt times the term's change
+// since the last substep. The change is taken of the bearing, whose yaw is an angle in
+// (-pi, pi], and wrapped there (the neighbours' heading passing behind the bird is no change),
+// then scaled by k; `last` becomes the bearing.
+TurnDemand alignmentWithLead(const TurnDemand& bearing, TurnDemand& last, double k,
+                             double lead_steps) {
+  TurnDemand t{k * bearing.yaw, k * bearing.pitch};
   if (!std::isnan(last.yaw)) {
-    t.yaw += lead_steps * wrapAngle(term.yaw - last.yaw);
-    t.pitch += lead_steps * (term.pitch - last.pitch);
+    t.yaw += lead_steps * k * wrapAngle(bearing.yaw - last.yaw);
+    t.pitch += lead_steps * k * (bearing.pitch - last.pitch);
   }
-  last = term;
+  last = bearing;
   return t;
 }
 
@@ -85,7 +88,7 @@ void Flock2Perception::loadState(StateReader& in) {
 void Flock2Perception::resize(std::size_t birds) {
   boundary_active_.resize(birds, 0);
   if (params_.targets == TargetReading::kIntegrating) targets_.resize(birds, TargetState{});
-  if (params_.align_lead_time > 0) last_align_.resize(birds, kNoAlignment);
+  if (params_.leadsAlignment()) last_align_.resize(birds, kNoAlignment);
   // A bird added later has seen nothing yet: its delayed sums are zero.
   const std::size_t old_birds = params_.perception_delay_steps > 0
                                     ? delayed_.size() / std::size_t(params_.perception_delay_steps)
@@ -146,7 +149,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   // them.
   const bool centrality_used = p.boundary_weight == BoundaryWeight::kCentrality;
   const double view_cos = std::cos(0.5 * p.field_of_view);
-  const bool lead = p.align_lead_time > 0;
+  const bool lead = p.leadsAlignment();
   const double lead_steps = lead ? p.align_lead_time / view.dt : 0.0;
   assert((!lead || last_align_.size() == s.size()) && "Flock2Perception::resize() was not called");
 
@@ -186,8 +189,9 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
           if (d > 0) unit_sum += offset / d;
         }
       }
-      const TurnDemand align = alignmentTerm(q, mean_velocity / k, p.align);
-      add(lead ? withLead(align, last_align_[std::size_t(i)], lead_steps) : align);
+      add(lead ? alignmentWithLead(seenFrom(q, mean_velocity / k), last_align_[std::size_t(i)],
+                                   p.align, lead_steps)
+               : alignmentTerm(q, mean_velocity / k, p.align));
       to_neighbours = mean_offset / k;
       add(cohesionTerm(q, to_neighbours, p.cohesion));
     }

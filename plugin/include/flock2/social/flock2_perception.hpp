@@ -21,7 +21,8 @@ namespace flock2 {
 /// (integrateTargets), which this object keeps from substep to substep. With
 /// SocialParams::perception_delay_steps = D > 0, computeTerms() returns the sums formed D
 /// substeps earlier (zero for the first D substeps: nothing seen yet); terms a DemandChain adds
-/// after it are not delayed.
+/// after it are not delayed. With SocialParams::align_lead_time > 0 it keeps each bird's last
+/// bearing to its neighbours' mean velocity, for the alignment lead.
 class Flock2Perception final : public TurnDemandSource {
  public:
   Flock2Perception(const SocialParams& params, const PeriodicBox& box,
@@ -37,10 +38,11 @@ class Flock2Perception final : public TurnDemandSource {
   /// this substep's increment of the bird's targets, and the demand is the targets' offset.
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
   /// Checkpoints: the integrating targets, the perception delay line (its sums and the slot
-  /// written next) and the last alignment terms (for align_lead_time); what each substep
+  /// written next) and the last alignment bearings (for align_lead_time); what each substep
   /// recomputes (boundary flags, the centroid) is not kept.
   void saveState(StateWriter& out) const override;
-  /// See saveState(); throws CheckpointError for another bird count or delay.
+  /// See saveState(); throws CheckpointError for another bird count or delay, or a checkpoint
+  /// written with the alignment lead on where it is off here, or the other way round.
   void loadState(StateReader& in) override;
 
   /// 1 for each bird the boundary term acted on in the last substep (n_i < B), else 0.
@@ -63,8 +65,8 @@ class Flock2Perception final : public TurnDemandSource {
   // The vision delay line: D substeps x birds sums, slot `delay_slot_` the oldest.
   std::vector<TurnDemand> delayed_;
   std::size_t delay_slot_ = 0;
-  // Per bird, the alignment term of the last substep (align_lead_time > 0 only); NaN yaw when
-  // there was none.
+  // Per bird, the bearing to the neighbours' mean velocity of the last substep [rad]
+  // (align_lead_time > 0 only); NaN yaw when there was none.
   std::vector<TurnDemand> last_align_;
   Vec3 centroid_ = Vec3::Zero();
 };

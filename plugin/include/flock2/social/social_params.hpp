@@ -59,7 +59,8 @@ struct SocialParams {
   /// (1 + K tau_a) psi' + K psi = 0, so zeta = (1 + K tau_a) / (2 sqrt(K k_r)): 0.175 without,
   /// 0.70 at 25.5 ms for the defaults. Unlike a heading leak it damps only the relative motion:
   /// a flock turning together, or a steady boundary pull, is not slowed (README, "The default's
-  /// birds roll in a limit cycle").
+  /// birds roll in a limit cycle"). Integrating reading only: the literal reading has no such
+  /// loop and keeps eqs. 17-19.
   double align_lead_time = 0.0;
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.
@@ -123,6 +124,12 @@ struct SocialParams {
   /// (section 2.7, Pomeroy 1977); the scene key social.perception_delay is in seconds.
   int perception_delay_steps = 0;
   TargetIntegratorParams integrator;  ///< used by TargetReading::kIntegrating
+
+  /// True when the alignment term carries its lead: align_lead_time > 0 under the integrating
+  /// reading.
+  bool leadsAlignment() const {
+    return align_lead_time > 0 && targets == TargetReading::kIntegrating;
+  }
 };
 
 }  // namespace flock2
