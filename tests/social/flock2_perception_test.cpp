@@ -423,7 +423,6 @@ TEST(Flock2Perception, TheAlignmentLeadSeesNoJumpWhenTheNeighboursHeadingPassesB
 // `psi0` at rest, and sets `settled` to the final heading.
 double alignmentOvershoot(double lead_time, double psi0, double seconds, double& settled) {
   Fixture f = aligningPair(lead_time);
-  f.params.targets = TargetReading::kIntegrating;
   Flock2Perception perception(f.params, f.box, AltitudeLimits{});
   perception.resize(2);
   const double dt = 0.005, k_r = 0.07;
