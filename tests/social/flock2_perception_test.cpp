@@ -417,6 +417,29 @@ TEST(Flock2Perception, TheAlignmentLeadSeesNoJumpWhenTheNeighboursHeadingPassesB
   EXPECT_NEAR(probe.next(right), 0.6 * (-179 * deg) + 2 * 0.6 * (2 * deg), 1e-9);
 }
 
+TEST(Flock2Perception, TheTurnCommitKeepsTheSideWhileTheNeighboursHeadingPassesTheTail) {
+  // No lead, only the commit. The neighbours' heading, seen from bird 0, moves from 179 degrees
+  // (behind, to the right) past the tail to -179, -100 and -80 degrees: with the commit bird 0
+  // keeps turning right by 181, 260 degrees, until the heading is more than 90 degrees past the
+  // tail (280 > 270: it turns left by 80); then, in front, the bearing is the paper's again.
+  // Without the commit the turn reverses at the tail.
+  const double deg = std::numbers::pi / 180;
+  auto heading = [](double a) { return Vec3(10 * std::cos(a), 0, 10 * std::sin(a)); };
+  Fixture f = aligningPair(0.0);
+  f.params.align_turn_commit = true;
+  IncrementProbe probe(f);
+  EXPECT_NEAR(probe.next(heading(179 * deg)), 0.6 * 179 * deg, 1e-9);
+  EXPECT_NEAR(probe.next(heading(-179 * deg)), 0.6 * 181 * deg, 1e-9);
+  EXPECT_NEAR(probe.next(heading(-100 * deg)), 0.6 * 260 * deg, 1e-9);
+  EXPECT_NEAR(probe.next(heading(-80 * deg)), 0.6 * -80 * deg, 1e-9);
+  EXPECT_NEAR(probe.next(heading(-60 * deg)), 0.6 * -60 * deg, 1e-9);
+  EXPECT_NEAR(probe.next(heading(30 * deg)), 0.6 * 30 * deg, 1e-9);
+  Fixture plain = aligningPair(0.0);
+  IncrementProbe reverses(plain);
+  EXPECT_NEAR(reverses.next(heading(179 * deg)), 0.6 * 179 * deg, 1e-9);
+  EXPECT_NEAR(reverses.next(heading(-179 * deg)), 0.6 * -179 * deg, 1e-9);
+}
+
 // Bird 0 flies level at heading psi (0 along +x, positive toward +z), turning kinematically at
 // demand / k_r; bird 1, its one neighbour, flies at heading 0. Only alignment acts, under the
 // integrating reading. Returns the largest overshoot past 0 [rad] over `seconds`, starting from

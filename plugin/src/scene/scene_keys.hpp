@@ -126,7 +126,11 @@ void socialKeys(V& v, Scene& s) {
            "integrating: the alignment term gains this times its own rate of change, a lead "
            "that damps the alignment loop (damping ratio 0.7 at 0.0255 with the defaults, 0.175 "
            "without) without slowing a flock that turns together; 0 = off (the paper and the "
-           "author's program; ours)");
+           "author's program); ours, the default since stop 25");
+  v.boolean("align_turn_commit", p.align_turn_commit,
+            "integrating: a bird whose neighbours' heading lies behind it keeps turning the side "
+            "it turns while that heading passes its tail (up to 3 pi/2 of turn), instead of "
+            "reversing its turn; false = the paper's bearing in (-pi, pi] (ours)");
   v.number("cohesion", p.cohesion, atLeast(0), "",
            "k_cohes (App. A): toward the neighbours' centroid");
   v.number("boundary", p.boundary, atLeast(0), "",

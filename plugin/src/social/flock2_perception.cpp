@@ -20,10 +20,16 @@ constexpr TurnDemand kNoAlignment{std::numeric_limits<double>::quiet_NaN(), 0.0}
 // since the last substep. The change is taken of the bearing, whose yaw is an angle in
 // (-pi, pi], and wrapped there (the neighbours' heading passing behind the bird is no change),
 // then scaled by k; `last` becomes the bearing.
-TurnDemand alignmentWithLead(const TurnDemand& bearing, TurnDemand& last, double k,
-                             double lead_steps) {
+TurnDemand alignmentWithLead(TurnDemand bearing, TurnDemand& last, double k, double lead_steps,
+                             bool commit) {
+  const bool seen = !std::isnan(last.yaw);
+  // The turn commit: unwrap the yaw against the last one while that lay behind the bird.
+  if (commit && seen && std::abs(last.yaw) > 0.5 * kPi) {
+    bearing.yaw = last.yaw + wrapAngle(bearing.yaw - last.yaw);
+    if (std::abs(bearing.yaw) > 1.5 * kPi) bearing.yaw = wrapAngle(bearing.yaw);
+  }
   TurnDemand t{k * bearing.yaw, k * bearing.pitch};
-  if (!std::isnan(last.yaw)) {
+  if (seen && lead_steps > 0) {
     t.yaw += lead_steps * k * wrapAngle(bearing.yaw - last.yaw);
     t.pitch += lead_steps * k * (bearing.pitch - last.pitch);
   }
@@ -88,7 +94,7 @@ void Flock2Perception::loadState(StateReader& in) {
 void Flock2Perception::resize(std::size_t birds) {
   boundary_active_.resize(birds, 0);
   if (params_.targets == TargetReading::kIntegrating) targets_.resize(birds, TargetState{});
-  if (params_.leadsAlignment()) last_align_.resize(birds, kNoAlignment);
+  if (params_.tracksAlignment()) last_align_.resize(birds, kNoAlignment);
   // A bird added later has seen nothing yet: its delayed sums are zero.
   const std::size_t old_birds = params_.perception_delay_steps > 0
                                     ? delayed_.size() / std::size_t(params_.perception_delay_steps)
@@ -149,8 +155,8 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   // them.
   const bool centrality_used = p.boundary_weight == BoundaryWeight::kCentrality;
   const double view_cos = std::cos(0.5 * p.field_of_view);
-  const bool lead = p.leadsAlignment();
-  const double lead_steps = lead ? p.align_lead_time / view.dt : 0.0;
+  const bool lead = p.tracksAlignment();
+  const double lead_steps = p.leadsAlignment() ? p.align_lead_time / view.dt : 0.0;
   assert((!lead || last_align_.size() == s.size()) && "Flock2Perception::resize() was not called");
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
@@ -190,7 +196,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
         }
       }
       add(lead ? alignmentWithLead(seenFrom(q, mean_velocity / k), last_align_[std::size_t(i)],
-                                   p.align, lead_steps)
+                                   p.align, lead_steps, p.align_turn_commit)
                : alignmentTerm(q, mean_velocity / k, p.align));
       to_neighbours = mean_offset / k;
       add(cohesionTerm(q, to_neighbours, p.cohesion));

@@ -53,15 +53,22 @@ struct SocialParams {
   double boundary = 0.10;       ///< k_bound, Appendix A: toward the flock centroid, x (B - n_i)/B
   double boundary_size = 20.0;  ///< B [birds], Appendix A; 0 turns the boundary term off
   /// tau_a [s]: the alignment term gains tau_a times its own rate of change, so a bird aligns
-  /// with where the bearing to its neighbours' heading is going (a lead). 0 = off (the paper and
-  /// the author's program). Ours, a named option: under the integrating reading the alignment
-  /// loop k_r psi'' + psi' + K psi = 0 (K = k_align / target_step) becomes k_r psi'' +
-  /// (1 + K tau_a) psi' + K psi = 0, so zeta = (1 + K tau_a) / (2 sqrt(K k_r)): 0.175 without,
-  /// 0.70 at 25.5 ms for the defaults. Unlike a heading leak it damps only the relative motion:
-  /// a flock turning together, or a steady boundary pull, is not slowed (README, "The default's
-  /// birds roll in a limit cycle"). Integrating reading only: the literal reading has no such
-  /// loop and keeps eqs. 17-19.
-  double align_lead_time = 0.0;
+  /// with where the bearing to its neighbours' heading is going (a lead). Ours, the default
+  /// since stop 25; 0 = off (the paper and the author's program). Under the integrating reading
+  /// the alignment loop k_r psi'' + psi' + K psi = 0 (K = k_align / target_step) becomes k_r
+  /// psi'' + (1 + K tau_a) psi' + K psi = 0, so zeta = (1 + K tau_a) / (2 sqrt(K k_r)): 0.175
+  /// without, 0.70 at 25.5 ms for the defaults (chosen for zeta 0.70, not fitted to a field
+  /// target). Unlike a heading leak it damps only the relative motion: a flock turning together,
+  /// or a steady boundary pull, is not slowed (README, "The default's birds roll in a limit
+  /// cycle"). Integrating reading only: the literal reading has no such loop and keeps eqs.
+  /// 17-19.
+  double align_lead_time = 0.0255;
+  /// A bird whose neighbours' mean heading lies behind it (more than 90 degrees off) keeps the
+  /// side it turns toward while that heading passes through its rear, until it lies more than
+  /// 90 degrees past the tail (3 pi / 2 of turn): the alignment bearing is unwrapped against the
+  /// last substep's. Off, the bearing's yaw flips from +pi to -pi as the heading crosses the
+  /// tail and the bird reverses its turn. Ours, a named option; integrating reading only.
+  bool align_turn_commit = false;
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.
   double avoid_floor = 0.2;
@@ -129,6 +136,10 @@ struct SocialParams {
   /// reading.
   bool leadsAlignment() const {
     return align_lead_time > 0 && targets == TargetReading::kIntegrating;
+  }
+  /// True when the perception keeps each bird's last alignment bearing: a lead or a turn commit.
+  bool tracksAlignment() const {
+    return (align_lead_time > 0 || align_turn_commit) && targets == TargetReading::kIntegrating;
   }
 };
 
