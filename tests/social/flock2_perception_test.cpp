@@ -427,6 +427,8 @@ TEST(Flock2Perception, TheTurnCommitKeepsTheSideWhileTheNeighboursHeadingPassesT
   auto heading = [](double a) { return Vec3(10 * std::cos(a), 0, 10 * std::sin(a)); };
   Fixture f = aligningPair(0.0);
   f.params.align_turn_commit = true;
+  // With the commit the target's sum saturates; without a limit the probe reads each increment.
+  f.params.integrator.max_heading_error = 100.0;
   IncrementProbe probe(f);
   EXPECT_NEAR(probe.next(heading(179 * deg)), 0.6 * 179 * deg, 1e-9);
   EXPECT_NEAR(probe.next(heading(-179 * deg)), 0.6 * 181 * deg, 1e-9);
@@ -438,6 +440,34 @@ TEST(Flock2Perception, TheTurnCommitKeepsTheSideWhileTheNeighboursHeadingPassesT
   IncrementProbe reverses(plain);
   EXPECT_NEAR(reverses.next(heading(179 * deg)), 0.6 * 179 * deg, 1e-9);
   EXPECT_NEAR(reverses.next(heading(-179 * deg)), 0.6 * -179 * deg, 1e-9);
+}
+
+TEST(Flock2Perception, WithTheTurnCommitAHeadingTargetAtItsLimitStaysOnItsSide) {
+  // The default 90-degree limit on the heading target. The neighbours' heading goes from 179
+  // to -179 and -100 degrees. With the commit the target stays 90 degrees to the right (its
+  // sum saturates instead of wrapping, so 90 + 109 degrees is not -161); without it the bird's
+  // target falls back to 90 - 107 = -17 degrees: it reverses.
+  const double deg = std::numbers::pi / 180;
+  auto heading = [](double a) { return Vec3(10 * std::cos(a), 0, 10 * std::sin(a)); };
+  auto demandsFor = [&](bool commit) {
+    Fixture f = aligningPair(0.0);
+    f.params.integrator.max_heading_error = 0.5 * std::numbers::pi;
+    f.params.align_turn_commit = commit;
+    Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+    perception.resize(2);
+    std::vector<TurnDemand> d(2);
+    std::vector<double> yaw;
+    for (double a : {179.0, -179.0, -100.0}) {
+      f.snapshot.velocity[1] = heading(a * deg);
+      perception.computeDemands({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, d);
+      yaw.push_back(d[0].yaw);
+    }
+    return yaw;
+  };
+  const std::vector<double> committed = demandsFor(true), plain = demandsFor(false);
+  for (double y : committed) EXPECT_NEAR(y, 0.5 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(plain[0], 0.5 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(plain[1], (90 - 0.6 * 179) * deg, 1e-9);
 }
 
 // Bird 0 flies level at heading psi (0 along +x, positive toward +z), turning kinematically at

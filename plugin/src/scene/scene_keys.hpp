@@ -130,7 +130,8 @@ void socialKeys(V& v, Scene& s) {
   v.boolean("align_turn_commit", p.align_turn_commit,
             "integrating: a bird whose neighbours' heading lies behind it keeps turning the side "
             "it turns while that heading passes its tail (up to 3 pi/2 of turn), instead of "
-            "reversing its turn; false = the paper's bearing in (-pi, pi] (ours)");
+            "reversing its turn (its heading target's sum then saturates at the 90-degree limit "
+            "instead of wrapping); false = the paper's bearing in (-pi, pi] (ours)");
   v.number("cohesion", p.cohesion, atLeast(0), "",
            "k_cohes (App. A): toward the neighbours' centroid");
   v.number("boundary", p.boundary, atLeast(0), "",

@@ -18,8 +18,9 @@ constexpr TurnDemand kNoAlignment{std::numeric_limits<double>::quiet_NaN(), 0.0}
 
 // The alignment term k * bearing plus its lead, lead_steps = tau_a / dt times the term's change
 // since the last substep. The change is taken of the bearing, whose yaw is an angle in
-// (-pi, pi], and wrapped there (the neighbours' heading passing behind the bird is no change),
-// then scaled by k; `last` becomes the bearing.
+// (-pi, pi] (with the commit, unwrapped against `last` up to +-3 pi / 2), and wrapped there (the
+// neighbours' heading passing behind the bird is no change), then scaled by k; `last` becomes
+// the bearing.
 TurnDemand alignmentWithLead(TurnDemand bearing, TurnDemand& last, double k, double lead_steps,
                              bool commit) {
   const bool seen = !std::isnan(last.yaw);
@@ -41,7 +42,10 @@ TurnDemand alignmentWithLead(TurnDemand bearing, TurnDemand& last, double k, dou
 
 Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox& box,
                                    const AltitudeLimits& limits)
-    : params_(params), box_(box), limits_(limits) {}
+    : params_(params), box_(box), limits_(limits) {
+  // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that.
+  if (params_.align_turn_commit) params_.integrator.saturating_sum = true;
+}
 
 Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
   if (positions.empty()) return Vec3::Zero();
@@ -134,11 +138,16 @@ void Flock2Perception::mapTerms(const SubstepView& view, std::span<TurnDemand> t
     return;
   }
   assert(targets_.size() == s.size() && "Flock2Perception::resize() was not called");
+  // With the turn commit the increment's yaw is not wrapped: it may pass +-pi on purpose.
+  const bool wrap_yaw = !params_.align_turn_commit;
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
     const Vec3 motion = motionDirection(s.velocity[i], frame);
-    terms[i] = integrateTargets(targets_[std::size_t(i)], frame, motion, onSphere(terms[i]),
+    const TurnDemand increment =
+        wrap_yaw ? onSphere(terms[i])
+                 : TurnDemand{terms[i].yaw, std::clamp(terms[i].pitch, -0.5 * kPi, 0.5 * kPi)};
+    terms[i] = integrateTargets(targets_[std::size_t(i)], frame, motion, increment,
                                 params_.integrator, view.dt);
   }
 }

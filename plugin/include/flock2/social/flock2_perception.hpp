@@ -21,8 +21,10 @@ namespace flock2 {
 /// (integrateTargets), which this object keeps from substep to substep. With
 /// SocialParams::perception_delay_steps = D > 0, computeTerms() returns the sums formed D
 /// substeps earlier (zero for the first D substeps: nothing seen yet); terms a DemandChain adds
-/// after it are not delayed. With SocialParams::align_lead_time > 0 it keeps each bird's last
-/// bearing to its neighbours' mean velocity, for the alignment lead.
+/// after it are not delayed. With an alignment lead or the turn commit
+/// (SocialParams::tracksAlignment()) it keeps each bird's last bearing to its neighbours' mean
+/// velocity; with the commit the increments' yaw is not wrapped and the heading target's sum
+/// saturates (TargetIntegratorParams::saturating_sum).
 class Flock2Perception final : public TurnDemandSource {
  public:
   Flock2Perception(const SocialParams& params, const PeriodicBox& box,
@@ -38,11 +40,12 @@ class Flock2Perception final : public TurnDemandSource {
   /// this substep's increment of the bird's targets, and the demand is the targets' offset.
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
   /// Checkpoints: the integrating targets, the perception delay line (its sums and the slot
-  /// written next) and the last alignment bearings (for align_lead_time); what each substep
+  /// written next) and the last alignment bearings (lead or commit); what each substep
   /// recomputes (boundary flags, the centroid) is not kept.
   void saveState(StateWriter& out) const override;
   /// See saveState(); throws CheckpointError for another bird count or delay, or a checkpoint
-  /// written with the alignment lead on where it is off here, or the other way round.
+  /// written with the alignment bearings kept (lead or commit) where they are not here, or the
+  /// other way round.
   void loadState(StateReader& in) override;
 
   /// 1 for each bird the boundary term acted on in the last substep (n_i < B), else 0.
@@ -66,7 +69,7 @@ class Flock2Perception final : public TurnDemandSource {
   std::vector<TurnDemand> delayed_;
   std::size_t delay_slot_ = 0;
   // Per bird, the bearing to the neighbours' mean velocity of the last substep [rad]
-  // (align_lead_time > 0 only); NaN yaw when there was none.
+  // (lead or commit only); NaN yaw when there was none.
   std::vector<TurnDemand> last_align_;
   Vec3 centroid_ = Vec3::Zero();
 };

@@ -64,10 +64,12 @@ struct SocialParams {
   /// 17-19.
   double align_lead_time = 0.0255;
   /// A bird whose neighbours' mean heading lies behind it (more than 90 degrees off) keeps the
-  /// side it turns toward while that heading passes through its rear, until it lies more than
-  /// 90 degrees past the tail (3 pi / 2 of turn): the alignment bearing is unwrapped against the
-  /// last substep's. Off, the bearing's yaw flips from +pi to -pi as the heading crosses the
-  /// tail and the bird reverses its turn. Ours, a named option; integrating reading only.
+  /// side of its last alignment bearing while that heading passes through its rear, until it
+  /// lies more than 90 degrees past the tail (3 pi / 2 of turn): the alignment bearing is
+  /// unwrapped against the last substep's, the summed increment's yaw is not wrapped, and the
+  /// heading target's sum saturates at max_heading_error instead of wrapping (so a target 90
+  /// degrees ahead stays there). Off, the bearing's yaw flips from +pi to -pi as the heading
+  /// crosses the tail. Ours, a named option; integrating reading only.
   bool align_turn_commit = false;
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.

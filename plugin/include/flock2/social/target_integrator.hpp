@@ -39,6 +39,12 @@ struct TargetIntegratorParams {
   /// cannot follow does not wind up (ours: 90 degrees; the author's kinematic turn never lags
   /// far enough to need it).
   double max_heading_error = 0.5 * kPi;
+  /// The heading target's new lead over the heading is its last lead plus the increment, held
+  /// to +-max_heading_error, instead of (the author's sum) the wrapped sum: a bird whose target
+  /// already leads by 90 degrees and gains more than 90 degrees no longer lands on the other
+  /// side. Ours; Flock2Perception sets it with SocialParams::align_turn_commit, whose unwrapped
+  /// bearings the wrap would undo. Always so with a heading leak.
+  bool saturating_sum = false;
   double pitch_min = -40.0 * 3.14159265358979323846 / 180;  ///< [rad], the author's pitch_min
   double pitch_max = 20.0 * 3.14159265358979323846 / 180;   ///< [rad], the author's pitch_max
 };
