@@ -102,7 +102,7 @@ std::uint64_t fingerprint(const std::string& bytes) {
 // The golden fingerprint of this suite's 500-bird, 6 s run (final_state.csv). A change that
 // alters the model's results on purpose updates it here and says so in CHANGELOG.md; a change
 // that was meant to leave results alone must not.
-constexpr std::uint64_t kGoldenFinalState = 0xad0daaa662cf6b50ull;
+constexpr std::uint64_t kGoldenFinalState = 0xd3db3d5137dfd99eull;
 
 TEST_F(SceneRunTest, TheFinalStateMatchesTheGoldenFingerprint) {
   const std::uint64_t got = fingerprint(slurp(one_ / "final_state.csv"));

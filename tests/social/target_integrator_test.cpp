@@ -20,6 +20,25 @@ TEST(TargetIntegrator, AConstantDemandTheBodyCannotFollowDoesNotWindUp) {
   EXPECT_NEAR(s.heading, p.max_heading_error, 1e-12);
 }
 
+// A target 90 degrees ahead that gains 110 degrees more: the author's wrapped sum lands it 160
+// degrees behind on the other side (and the limit then holds it at -90 degrees); the saturating
+// sum (social.saturating_target) keeps it at +90 degrees.
+TEST(TargetIntegrator, TheSaturatingSumKeepsATargetAtItsLimitOnItsSide) {
+  const double gain = 110.0 * std::numbers::pi / 180;
+  for (const bool saturating : {false, true}) {
+    TargetIntegratorParams p;
+    p.saturating_sum = saturating;
+    TargetState s;
+    integrateTargets(s, kLevelAlongX, Vec3::UnitX(), {p.max_heading_error, 0}, p, p.target_step);
+    ASSERT_NEAR(s.heading, p.max_heading_error, 1e-12);
+    const TurnDemand d =
+        integrateTargets(s, kLevelAlongX, Vec3::UnitX(), {gain, 0}, p, p.target_step);
+    const double side = saturating ? 1.0 : -1.0;
+    EXPECT_NEAR(d.yaw, side * p.max_heading_error, 1e-12) << "saturating " << saturating;
+    EXPECT_NEAR(s.heading, side * p.max_heading_error, 1e-12) << "saturating " << saturating;
+  }
+}
+
 TEST(TargetIntegrator, ThePitchTargetSettlesWhereDecayBalancesTheIncrement) {
   TargetIntegratorParams p;
   TargetState s;

@@ -194,6 +194,12 @@ void socialKeys(V& v, Scene& s) {
   v.number("heading_decay_time", p.integrator.heading_decay_time, atLeast(0), "s",
            "integrating: the heading target decays toward the heading with this time constant, "
            "which damps the alignment loop; 0 = never (the author's program; ours)");
+  v.boolean("saturating_target", p.integrator.saturating_sum,
+            "integrating: the heading target's new lead is its last lead plus the increment, "
+            "held at max_heading_error, instead of the author's wrapped sum, under which a target "
+            "90 degrees ahead that gains more than 90 degrees lands on the other side; false = "
+            "the author's sum; always true with align_turn_commit (ours, the default since stop "
+            "26)");
   v.angle("max_heading_error", s.max_heading_error_deg, {0, 180, false, true},
           "integrating: the heading target stays within this of the heading, so it cannot wind "
           "up (ours)");

@@ -42,9 +42,11 @@ struct TargetIntegratorParams {
   /// The heading target's new lead over the heading is its last lead plus the increment, held
   /// to +-max_heading_error, instead of (the author's sum) the wrapped sum: a bird whose target
   /// already leads by 90 degrees and gains more than 90 degrees no longer lands on the other
-  /// side. Ours; Flock2Perception sets it with SocialParams::align_turn_commit, whose unwrapped
+  /// side. Ours, the default since stop 26 (false = the author's sum, whose kinematic turn never
+  /// lags 90 degrees, so its wrap never aliases); the scene key social.saturating_target.
+  /// Flock2Perception sets it whenever SocialParams::align_turn_commit is on, whose unwrapped
   /// bearings the wrap would undo. Always so with a heading leak.
-  bool saturating_sum = false;
+  bool saturating_sum = true;
   double pitch_min = -40.0 * 3.14159265358979323846 / 180;  ///< [rad], the author's pitch_min
   double pitch_max = 20.0 * 3.14159265358979323846 / 180;   ///< [rad], the author's pitch_max
 };
