@@ -443,15 +443,17 @@ TEST(Flock2Perception, TheTurnCommitKeepsTheSideWhileTheNeighboursHeadingPassesT
 }
 
 TEST(Flock2Perception, WithTheTurnCommitAHeadingTargetAtItsLimitStaysOnItsSide) {
-  // The default 90-degree limit on the heading target. The neighbours' heading goes from 179
-  // to -179 and -100 degrees. With the commit the target stays 90 degrees to the right (its
-  // sum saturates instead of wrapping, so 90 + 109 degrees is not -161); without it the bird's
-  // target falls back to 90 - 107 = -17 degrees: it reverses.
+  // The default 90-degree limit on the heading target, under the author's wrapped sum
+  // (social.saturating_target = false). The neighbours' heading goes from 179 to -179 and -100
+  // degrees. The commit forces the sum to saturate, so the target stays 90 degrees to the right
+  // (90 + 109 degrees is not -161); without it the bird's target falls back to 90 - 107 = -17
+  // degrees: it reverses.
   const double deg = std::numbers::pi / 180;
   auto heading = [](double a) { return Vec3(10 * std::cos(a), 0, 10 * std::sin(a)); };
   auto demandsFor = [&](bool commit) {
     Fixture f = aligningPair(0.0);
     f.params.integrator.max_heading_error = 0.5 * std::numbers::pi;
+    f.params.integrator.saturating_sum = false;
     f.params.align_turn_commit = commit;
     Flock2Perception perception(f.params, f.box, AltitudeLimits{});
     perception.resize(2);

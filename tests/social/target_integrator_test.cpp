@@ -20,8 +20,8 @@ TEST(TargetIntegrator, AConstantDemandTheBodyCannotFollowDoesNotWindUp) {
   EXPECT_NEAR(s.heading, p.max_heading_error, 1e-12);
 }
 
-// A target 90 degrees ahead that gains 110 degrees more: the author's wrapped sum lands it 160
-// degrees behind on the other side (and the limit then holds it at -90 degrees); the saturating
+// A target 90 degrees ahead that gains 110 degrees more: the author's wrapped sum lands it at
+// -160 degrees, on the other side (and the limit then holds it at -90 degrees); the saturating
 // sum (social.saturating_target) keeps it at +90 degrees.
 TEST(TargetIntegrator, TheSaturatingSumKeepsATargetAtItsLimitOnItsSide) {
   const double gain = 110.0 * std::numbers::pi / 180;

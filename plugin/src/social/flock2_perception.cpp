@@ -43,7 +43,8 @@ TurnDemand alignmentWithLead(TurnDemand bearing, TurnDemand& last, double k, dou
 Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox& box,
                                    const AltitudeLimits& limits)
     : params_(params), box_(box), limits_(limits) {
-  // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that.
+  // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that,
+  // so the commit forces the saturating sum (the default since stop 26) even where it is off.
   if (params_.align_turn_commit) params_.integrator.saturating_sum = true;
 }
 
