@@ -184,6 +184,23 @@ TEST(SceneLoader, PerceptionReadings) {
   EXPECT_NE(failure(kMinimal, {"social.avoid_radius=-1"}).find("avoid_radius"), std::string::npos);
 }
 
+TEST(SceneLoader, TheTurnCommitRefusesTheWrappedTargetSum) {
+  // The commit's unwrapped bearings need the saturating sum; the pair is refused at the key that
+  // turned the sum off, naming both keys and the fix.
+  EXPECT_EQ(failure(std::string(kMinimal) +
+                    "[social]\nalign_turn_commit = true\nsaturating_target = false\n"),
+            "test.toml:10:21: [social] saturating_target: must be true with align_turn_commit = "
+            "true (test.toml:9:21), whose unwrapped bearings the wrapped sum would undo; remove "
+            "saturating_target = false or set align_turn_commit = false");
+  EXPECT_NE(failure(kMinimal, {"social.align_turn_commit=true", "social.saturating_target=false"})
+                .find("--set social.saturating_target: [social] saturating_target: must be true"),
+            std::string::npos);
+  EXPECT_TRUE(
+      parseScene(kMinimal, "t.toml", std::vector<std::string>{"social.align_turn_commit=true"})
+          .socialParams()
+          .integrator.saturating_sum);
+}
+
 TEST(SceneLoader, EveryProblemIsReportedAtOnce) {
   try {
     parseScene(std::string(kMinimal) + "[social]\nfov = 400\nalign = -1\nfoo = 1\n", "t.toml");

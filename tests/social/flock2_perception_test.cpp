@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "flock2/bullet/demand_chain.hpp"
 #include "flock2/social/social_terms.hpp"
 
@@ -442,18 +444,29 @@ TEST(Flock2Perception, TheTurnCommitKeepsTheSideWhileTheNeighboursHeadingPassesT
   EXPECT_NEAR(reverses.next(heading(-179 * deg)), 0.6 * -179 * deg, 1e-9);
 }
 
+TEST(Flock2Perception, TheTurnCommitRefusesTheWrappedTargetSum) {
+  // The commit's unwrapped bearings need the saturating sum: the pair is a programmer's mistake
+  // the scene refuses at its key (SceneLoader.TheTurnCommitRefusesTheWrappedTargetSum).
+  Fixture f = aligningPair(0.0);
+  f.params.align_turn_commit = true;
+  f.params.integrator.saturating_sum = false;
+  EXPECT_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}), std::invalid_argument);
+  f.params.integrator.saturating_sum = true;
+  EXPECT_NO_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}));
+}
+
 TEST(Flock2Perception, WithTheTurnCommitAHeadingTargetAtItsLimitStaysOnItsSide) {
-  // The default 90-degree limit on the heading target, under the author's wrapped sum
-  // (social.saturating_target = false). The neighbours' heading goes from 179 to -179 and -100
-  // degrees. The commit forces the sum to saturate, so the target stays 90 degrees to the right
-  // (90 + 109 degrees is not -161); without it the bird's target falls back to 90 - 107 = -17
+  // The default 90-degree limit on the heading target. The neighbours' heading goes from 179 to
+  // -179 and -100 degrees. With the commit (and the saturating sum it needs) the target stays 90
+  // degrees to the right (90 + 109 degrees is not -161); without it, under the author's wrapped
+  // sum (social.saturating_target = false), the bird's target falls back to 90 - 107 = -17
   // degrees: it reverses.
   const double deg = std::numbers::pi / 180;
   auto heading = [](double a) { return Vec3(10 * std::cos(a), 0, 10 * std::sin(a)); };
   auto demandsFor = [&](bool commit) {
     Fixture f = aligningPair(0.0);
     f.params.integrator.max_heading_error = 0.5 * std::numbers::pi;
-    f.params.integrator.saturating_sum = false;
+    f.params.integrator.saturating_sum = commit;
     f.params.align_turn_commit = commit;
     Flock2Perception perception(f.params, f.box, AltitudeLimits{});
     perception.resize(2);

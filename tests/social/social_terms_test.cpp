@@ -90,6 +90,10 @@ TEST(OnSphere, YawWrapsPitchIsHeld) {
   const TurnDemand t = onSphere({3.0 + 1.0, 2.0});
   EXPECT_NEAR(t.yaw, 4.0 - 2 * std::numbers::pi, 1e-12);
   EXPECT_NEAR(t.pitch, kHalfPi, 1e-12);
+  // Unwrapped (the turn commit's increments): the yaw stays, the pitch is still held.
+  const TurnDemand u = onSphere({4.0, -2.0}, false);
+  EXPECT_EQ(u.yaw, 4.0);
+  EXPECT_NEAR(u.pitch, -kHalfPi, 1e-12);
 }
 
 }  // namespace

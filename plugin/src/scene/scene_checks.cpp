@@ -225,6 +225,16 @@ void checkScene(Scene& s, Context& ctx, SceneReaders& r) {
               social.label("perception_delay") + "must be a whole number of substeps (dt " +
                   fmt(s.simulation.dt) + " s): use " + fmt(lo) + " or " + fmt(hi));
   }
+  // The turn commit's unwrapped bearings need the saturating target sum; the wrapped sum
+  // would undo them.
+  if (s.social.align_turn_commit && !s.social.integrator.saturating_sum) {
+    const TableReader& social = t.at("social");
+    ctx.error(social.whereOf("saturating_target"),
+              social.label("saturating_target") + "must be true with align_turn_commit = true (" +
+                  social.whereOf("align_turn_commit") +
+                  "), whose unwrapped bearings the wrapped sum would undo; remove "
+                  "saturating_target = false or set align_turn_commit = false");
+  }
   // Checkpoints fall on whole steps, not rounded to one.
   const double checkpoint_steps = s.output.checkpoint_every / s.simulation.dt;
   if (std::abs(checkpoint_steps - std::round(checkpoint_steps)) > 1e-6) {

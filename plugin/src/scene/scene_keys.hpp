@@ -198,8 +198,7 @@ void socialKeys(V& v, Scene& s) {
             "integrating: the heading target's new lead is its last lead plus the increment, "
             "held at max_heading_error, instead of the author's wrapped sum, under which a target "
             "90 degrees ahead that gains more than 90 degrees lands on the other side; false = "
-            "the author's sum; always true with align_turn_commit (ours, the default since stop "
-            "26)");
+            "the author's sum, refused with align_turn_commit (ours, the default since stop 26)");
   v.angle("max_heading_error", s.max_heading_error_deg, {0, 180, false, true},
           "integrating: the heading target stays within this of the heading, so it cannot wind "
           "up (ours)");

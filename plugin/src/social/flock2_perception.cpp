@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -43,9 +44,12 @@ TurnDemand alignmentWithLead(TurnDemand bearing, TurnDemand& last, double k, dou
 Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox& box,
                                    const AltitudeLimits& limits)
     : params_(params), box_(box), limits_(limits) {
-  // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that,
-  // so the commit forces the saturating sum (the default since stop 26) even where it is off.
-  if (params_.align_turn_commit) params_.integrator.saturating_sum = true;
+  // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that.
+  if (params_.align_turn_commit && !params_.integrator.saturating_sum) {
+    throw std::invalid_argument(
+        "social parameters: align_turn_commit needs integrator.saturating_sum = true (the scene "
+        "key social.saturating_target)");
+  }
 }
 
 Vec3 flockCentroid(std::span<const Vec3> positions, const PeriodicBox& box) {
@@ -145,11 +149,8 @@ void Flock2Perception::mapTerms(const SubstepView& view, std::span<TurnDemand> t
   for (std::int64_t i = 0; i < n; ++i) {
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
     const Vec3 motion = motionDirection(s.velocity[i], frame);
-    const TurnDemand increment =
-        wrap_yaw ? onSphere(terms[i])
-                 : TurnDemand{terms[i].yaw, std::clamp(terms[i].pitch, -0.5 * kPi, 0.5 * kPi)};
-    terms[i] = integrateTargets(targets_[std::size_t(i)], frame, motion, increment,
-                                params_.integrator, view.dt);
+    terms[i] = integrateTargets(targets_[std::size_t(i)], frame, motion,
+                                onSphere(terms[i], wrap_yaw), params_.integrator, view.dt);
   }
 }
 

@@ -77,9 +77,9 @@ TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion, double heigh
   return demandFromRotation(frame, pitch * horizontal.normalized());
 }
 
-TurnDemand onSphere(const TurnDemand& sum) {
+TurnDemand onSphere(const TurnDemand& sum, bool wrap_yaw) {
   const double half_pi = 0.5 * kPi;
-  return {wrapAngle(sum.yaw), std::clamp(sum.pitch, -half_pi, half_pi)};
+  return {wrap_yaw ? wrapAngle(sum.yaw) : sum.yaw, std::clamp(sum.pitch, -half_pi, half_pi)};
 }
 
 }  // namespace flock2

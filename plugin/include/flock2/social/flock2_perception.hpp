@@ -24,8 +24,8 @@ namespace flock2 {
 /// after it are not delayed. With an alignment lead or the turn commit
 /// (SocialParams::tracksAlignment()) it keeps each bird's last bearing to its neighbours' mean
 /// velocity; with the commit the increments' yaw is not wrapped and the heading target's sum
-/// saturates (TargetIntegratorParams::saturating_sum, the default since stop 26; the commit
-/// forces it even with social.saturating_target = false).
+/// saturates (TargetIntegratorParams::saturating_sum, the default since stop 26; the
+/// constructor throws std::invalid_argument for the commit with it off).
 class Flock2Perception final : public TurnDemandSource {
  public:
   Flock2Perception(const SocialParams& params, const PeriodicBox& box,

@@ -68,9 +68,9 @@ struct SocialParams {
   /// lies more than 90 degrees past the tail (3 pi / 2 of turn): the alignment bearing is
   /// unwrapped against the last substep's, the summed increment's yaw is not wrapped, and the
   /// heading target's sum saturates at max_heading_error instead of wrapping (so a target 90
-  /// degrees ahead stays there; the default since stop 26, which the commit forces even with
-  /// social.saturating_target = false). Off, the bearing's yaw flips from +pi to -pi as the heading
-  /// crosses the tail. Ours, a named option; integrating reading only.
+  /// degrees ahead stays there; the default since stop 26, which the commit needs: the scene
+  /// refuses it with social.saturating_target = false). Off, the bearing's yaw flips from +pi
+  /// to -pi as the heading crosses the tail. Ours, a named option; integrating reading only.
   bool align_turn_commit = false;
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.

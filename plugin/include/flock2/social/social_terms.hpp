@@ -55,7 +55,8 @@ TurnDemand altitudeTerm(const BodyFrame& frame, const Vec3& motion_direction,
                         double ground_strength, double ceiling_band, double ceiling_strength);
 
 /// The summed terms on the sphere (eq. 15): the yaw sum wraps into (-pi, pi], the pitch sum is
-/// held to [-pi/2, pi/2].
-TurnDemand onSphere(const TurnDemand& sum);
+/// held to [-pi/2, pi/2]. With `wrap_yaw` false the yaw is left as it is (the turn commit's
+/// increments, SocialParams::align_turn_commit, may pass +-pi on purpose).
+TurnDemand onSphere(const TurnDemand& sum, bool wrap_yaw = true);
 
 }  // namespace flock2

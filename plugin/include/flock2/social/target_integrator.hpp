@@ -44,7 +44,7 @@ struct TargetIntegratorParams {
   /// already leads by 90 degrees and gains more than 90 degrees no longer lands on the other
   /// side. Ours, the default since stop 26 (false = the author's sum, whose kinematic turn never
   /// lags 90 degrees, so its wrap never aliases); the scene key social.saturating_target.
-  /// Flock2Perception sets it whenever SocialParams::align_turn_commit is on, whose unwrapped
+  /// Flock2Perception refuses it off with SocialParams::align_turn_commit, whose unwrapped
   /// bearings the wrap would undo. Always so with a heading leak.
   bool saturating_sum = true;
   double pitch_min = -40.0 * 3.14159265358979323846 / 180;  ///< [rad], the author's pitch_min
