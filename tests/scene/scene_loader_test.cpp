@@ -184,7 +184,7 @@ TEST(SceneLoader, PerceptionReadings) {
   EXPECT_NE(failure(kMinimal, {"social.avoid_radius=-1"}).find("avoid_radius"), std::string::npos);
 }
 
-TEST(SceneLoader, TheTurnCommitRefusesTheWrappedTargetSum) {
+TEST(SceneLoader, TheTurnCommitRefusesTheWrappedTargetSumAndTheLevelLead) {
   // The commit's unwrapped bearings need the saturating sum; the pair is refused at the key that
   // turned the sum off, naming both keys and the fix.
   EXPECT_EQ(failure(std::string(kMinimal) +
@@ -199,6 +199,13 @@ TEST(SceneLoader, TheTurnCommitRefusesTheWrappedTargetSum) {
       parseScene(kMinimal, "t.toml", std::vector<std::string>{"social.align_turn_commit=true"})
           .socialParams()
           .integrator.saturating_sum);
+  EXPECT_NE(failure(kMinimal, {"social.align_turn_commit=true", "social.level_lead=true"})
+                .find("--set social.level_lead: [social] level_lead: cannot be combined with "
+                      "align_turn_commit = true"),
+            std::string::npos);
+  EXPECT_TRUE(parseScene(kMinimal, "t.toml", std::vector<std::string>{"social.level_lead=true"})
+                  .socialParams()
+                  .level_lead);
 }
 
 TEST(SceneLoader, EveryProblemIsReportedAtOnce) {

@@ -373,6 +373,41 @@ struct IncrementProbe {
   }
 };
 
+TEST(Flock2Perception, TheLevelLeadIgnoresTheBodysOwnRoll) {
+  // Bird 0 flies along +x; its one neighbour flies 20 degrees to the side and climbs. Between
+  // two substeps bird 0's body rolls 30 degrees about its forward axis and nothing else moves.
+  // With the level lead (social.level_lead) the neighbours' bearing seen from the direction of
+  // motion has not changed, so the second term is k times the bearing in the rolled body axes,
+  // no lead; the body-axis lead adds tau/dt = 2 times the change the roll made to that bearing.
+  const double deg = std::numbers::pi / 180;
+  const Vec3 neighbour(10 * std::cos(20 * deg), 2, 10 * std::sin(20 * deg));
+  struct Seen {
+    TurnDemand term, before, after;  // the second term; the body-axis bearings before and after
+  };
+  auto termAfterRoll = [&](bool level) {
+    Fixture f = aligningPair(0.01);
+    f.params.level_lead = level;
+    f.snapshot.velocity[1] = neighbour;
+    Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+    perception.resize(2);
+    std::vector<TurnDemand> terms(2);
+    perception.computeTerms({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, terms);
+    const Quat q0 = f.snapshot.orientation[0];
+    const Quat rolled(Eigen::AngleAxisd(30 * deg, BodyFrame::of(q0).forward) * q0);
+    f.snapshot.orientation[0] = rolled;
+    perception.computeTerms({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, terms);
+    return Seen{terms[0], seenFrom(q0, neighbour), seenFrom(rolled, neighbour)};
+  };
+  const Seen level = termAfterRoll(true), body = termAfterRoll(false);
+  ASSERT_GT(std::abs(body.after.yaw - body.before.yaw), 0.01) << "the roll moves the bearing";
+  EXPECT_NEAR(level.term.yaw, 0.6 * level.after.yaw, 1e-12);
+  EXPECT_NEAR(level.term.pitch, 0.6 * level.after.pitch, 1e-12);
+  EXPECT_NEAR(body.term.yaw, 0.6 * body.after.yaw + 2 * 0.6 * (body.after.yaw - body.before.yaw),
+              1e-12);
+  EXPECT_NEAR(body.term.pitch,
+              0.6 * body.after.pitch + 2 * 0.6 * (body.after.pitch - body.before.pitch), 1e-12);
+}
+
 TEST(Flock2Perception, TheAlignmentLeadAddsTauOverDtTimesTheTermsChange) {
   // Bird 0's one neighbour turns from +x to 10 degrees right and back; with align_lead_time
   // 0.01 s at dt 5 ms each increment is the term plus twice its change. The first substep has
@@ -444,15 +479,18 @@ TEST(Flock2Perception, TheTurnCommitKeepsTheSideWhileTheNeighboursHeadingPassesT
   EXPECT_NEAR(reverses.next(heading(-179 * deg)), 0.6 * -179 * deg, 1e-9);
 }
 
-TEST(Flock2Perception, TheTurnCommitRefusesTheWrappedTargetSum) {
-  // The commit's unwrapped bearings need the saturating sum: the pair is a programmer's mistake
-  // the scene refuses at its key (SceneLoader.TheTurnCommitRefusesTheWrappedTargetSum).
+TEST(Flock2Perception, TheTurnCommitRefusesTheWrappedTargetSumAndTheLevelLead) {
+  // The commit's unwrapped bearings need the saturating sum, and its unwrapping tracks the
+  // term's own bearing, not the level lead's: either pair is a programmer's mistake the scene
+  // refuses at its key (SceneLoader.TheTurnCommitRefusesTheWrappedTargetSumAndTheLevelLead).
   Fixture f = aligningPair(0.0);
   f.params.align_turn_commit = true;
   f.params.integrator.saturating_sum = false;
   EXPECT_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}), std::invalid_argument);
   f.params.integrator.saturating_sum = true;
   EXPECT_NO_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}));
+  f.params.level_lead = true;
+  EXPECT_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}), std::invalid_argument);
 }
 
 TEST(Flock2Perception, WithTheTurnCommitAHeadingTargetAtItsLimitStaysOnItsSide) {

@@ -235,6 +235,13 @@ void checkScene(Scene& s, Context& ctx, SceneReaders& r) {
                   "), whose unwrapped bearings the wrapped sum would undo; remove "
                   "saturating_target = false or set align_turn_commit = false");
   }
+  if (s.social.align_turn_commit && s.social.level_lead) {
+    const TableReader& social = t.at("social");
+    ctx.error(social.whereOf("level_lead"),
+              social.label("level_lead") + "cannot be combined with align_turn_commit = true (" +
+                  social.whereOf("align_turn_commit") +
+                  "), whose unwrapping tracks the term's own bearing; set one of them to false");
+  }
   // Checkpoints fall on whole steps, not rounded to one.
   const double checkpoint_steps = s.output.checkpoint_every / s.simulation.dt;
   if (std::abs(checkpoint_steps - std::round(checkpoint_steps)) > 1e-6) {

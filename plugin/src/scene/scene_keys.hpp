@@ -132,6 +132,10 @@ void socialKeys(V& v, Scene& s) {
             "it turns while that heading passes its tail (up to 3 pi/2 of turn), instead of "
             "reversing its turn (its heading target's sum then saturates at the 90-degree limit "
             "instead of wrapping); false = the paper's bearing in (-pi, pi] (ours)");
+  v.boolean("level_lead", p.level_lead,
+            "integrating: the alignment lead differentiates the neighbours' bearing seen from the "
+            "direction of motion, wings level, so the body's own rotation does not feed it (the "
+            "term itself stays in bearing_frame); not with align_turn_commit (ours, off)");
   v.number("cohesion", p.cohesion, atLeast(0), "",
            "k_cohes (App. A): toward the neighbours' centroid");
   v.number("boundary", p.boundary, atLeast(0), "",

@@ -17,25 +17,28 @@ namespace {
 // A bird's last alignment bearing when it had no neighbours (so no lead on the next one).
 constexpr TurnDemand kNoAlignment{std::numeric_limits<double>::quiet_NaN(), 0.0};
 
-// The alignment term k * bearing plus its lead, lead_steps = tau_a / dt times the term's change
-// since the last substep. The change is taken of the bearing, whose yaw is an angle in
-// (-pi, pi] (with the commit, unwrapped against `last` up to +-3 pi / 2), and wrapped there (the
-// neighbours' heading passing behind the bird is no change), then scaled by k; `last` becomes
-// the bearing.
-TurnDemand alignmentWithLead(TurnDemand bearing, TurnDemand& last, double k, double lead_steps,
-                             bool commit) {
+// The alignment term k * bearing plus its lead, lead_steps = tau_a / dt times the change of the
+// tracked bearing since the last substep. The tracked bearing is `bearing` itself, or `level`
+// where given (SocialParams::level_lead: the same neighbours seen from the direction of motion).
+// Its yaw is an angle in (-pi, pi] (with the commit, unwrapped against `last` up to +-3 pi / 2),
+// and the change is wrapped there (the neighbours' heading passing behind the bird is no
+// change), then scaled by k; `last` becomes the tracked bearing.
+TurnDemand alignmentWithLead(TurnDemand bearing, const TurnDemand* level, TurnDemand& last,
+                             double k, double lead_steps, bool commit) {
+  assert(!(commit && level) && "the turn commit tracks the term's own bearing");
   const bool seen = !std::isnan(last.yaw);
   // The turn commit: unwrap the yaw against the last one while that lay behind the bird.
   if (commit && seen && std::abs(last.yaw) > 0.5 * kPi) {
     bearing.yaw = last.yaw + wrapAngle(bearing.yaw - last.yaw);
     if (std::abs(bearing.yaw) > 1.5 * kPi) bearing.yaw = wrapAngle(bearing.yaw);
   }
+  const TurnDemand tracked = level ? *level : bearing;
   TurnDemand t{k * bearing.yaw, k * bearing.pitch};
   if (seen && lead_steps > 0) {
-    t.yaw += lead_steps * k * wrapAngle(bearing.yaw - last.yaw);
-    t.pitch += lead_steps * k * (bearing.pitch - last.pitch);
+    t.yaw += lead_steps * k * wrapAngle(tracked.yaw - last.yaw);
+    t.pitch += lead_steps * k * (tracked.pitch - last.pitch);
   }
-  last = bearing;
+  last = tracked;
   return t;
 }
 
@@ -49,6 +52,11 @@ Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox
     throw std::invalid_argument(
         "social parameters: align_turn_commit needs integrator.saturating_sum = true (the scene "
         "key social.saturating_target)");
+  }
+  if (params_.align_turn_commit && params_.level_lead) {
+    throw std::invalid_argument(
+        "social parameters: align_turn_commit and level_lead cannot be combined (the commit "
+        "tracks the term's own bearing)");
   }
 }
 
@@ -206,9 +214,16 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
           if (d > 0) unit_sum += offset / d;
         }
       }
-      add(lead ? alignmentWithLead(seenFrom(q, mean_velocity / k), last_align_[std::size_t(i)],
-                                   p.align, lead_steps, p.align_turn_commit)
-               : alignmentTerm(q, mean_velocity / k, p.align));
+      if (lead) {
+        const Vec3 mean = mean_velocity / k;
+        TurnDemand level;
+        if (p.level_lead) level = seenFrom(levelOrientationOr(motion, s.orientation[i]), mean);
+        add(alignmentWithLead(seenFrom(q, mean), p.level_lead ? &level : nullptr,
+                              last_align_[std::size_t(i)], p.align, lead_steps,
+                              p.align_turn_commit));
+      } else {
+        add(alignmentTerm(q, mean_velocity / k, p.align));
+      }
       to_neighbours = mean_offset / k;
       add(cohesionTerm(q, to_neighbours, p.cohesion));
     }
