@@ -206,6 +206,17 @@ TEST(SceneLoader, TheTurnCommitRefusesTheWrappedTargetSumAndTheLevelLead) {
   EXPECT_TRUE(parseScene(kMinimal, "t.toml", std::vector<std::string>{"social.level_lead=true"})
                   .socialParams()
                   .level_lead);
+  // The level lead without a lead would do nothing; a heading leak always saturates the sum, so
+  // the commit with saturating_target = false is fine there.
+  EXPECT_NE(failure(kMinimal, {"social.level_lead=true", "social.align_lead_time=0"})
+                .find("[social] level_lead: needs align_lead_time > 0"),
+            std::string::npos);
+  EXPECT_FALSE(parseScene(kMinimal, "t.toml",
+                          std::vector<std::string>{"social.align_turn_commit=true",
+                                                   "social.saturating_target=false",
+                                                   "social.heading_decay_time=1"})
+                   .socialParams()
+                   .integrator.saturating_sum);
 }
 
 TEST(SceneLoader, EveryProblemIsReportedAtOnce) {

@@ -406,6 +406,28 @@ TEST(Flock2Perception, TheLevelLeadIgnoresTheBodysOwnRoll) {
               1e-12);
   EXPECT_NEAR(body.term.pitch,
               0.6 * body.after.pitch + 2 * 0.6 * (body.after.pitch - body.before.pitch), 1e-12);
+  // The level lead still leads the neighbours' own turn: with the body rolled throughout, the
+  // neighbour turns from 20 to 35 degrees; the lead is twice the change of the bearing seen from
+  // the direction of motion (+x, wings level), the term k times the body-axis bearing.
+  Fixture f = aligningPair(0.01);
+  f.params.level_lead = true;
+  const Quat q0 = f.snapshot.orientation[0];
+  const Quat rolled(Eigen::AngleAxisd(30 * deg, BodyFrame::of(q0).forward) * q0);
+  f.snapshot.orientation[0] = rolled;
+  f.snapshot.velocity[1] = neighbour;
+  Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+  perception.resize(2);
+  std::vector<TurnDemand> terms(2);
+  perception.computeTerms({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, terms);
+  const Vec3 turned(10 * std::cos(35 * deg), 2, 10 * std::sin(35 * deg));
+  f.snapshot.velocity[1] = turned;
+  perception.computeTerms({f.snapshot, &f.neighbours, 0.0, 0.005, 1}, terms);
+  const Quat motion_frame = levelOrientation(Vec3::UnitX());
+  const TurnDemand was = seenFrom(motion_frame, neighbour), is = seenFrom(motion_frame, turned);
+  const TurnDemand in_body = seenFrom(rolled, turned);
+  ASSERT_GT(std::abs(is.yaw - was.yaw), 0.1) << "the neighbour's turn moves the level bearing";
+  EXPECT_NEAR(terms[0].yaw, 0.6 * in_body.yaw + 2 * 0.6 * (is.yaw - was.yaw), 1e-12);
+  EXPECT_NEAR(terms[0].pitch, 0.6 * in_body.pitch + 2 * 0.6 * (is.pitch - was.pitch), 1e-12);
 }
 
 TEST(Flock2Perception, TheAlignmentLeadAddsTauOverDtTimesTheTermsChange) {
@@ -491,6 +513,11 @@ TEST(Flock2Perception, TheTurnCommitRefusesTheWrappedTargetSumAndTheLevelLead) {
   EXPECT_NO_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}));
   f.params.level_lead = true;
   EXPECT_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}), std::invalid_argument);
+  // A heading leak always saturates the sum.
+  f.params.level_lead = false;
+  f.params.integrator.saturating_sum = false;
+  f.params.integrator.heading_decay_time = 1.0;
+  EXPECT_NO_THROW(Flock2Perception(f.params, f.box, AltitudeLimits{}));
 }
 
 TEST(Flock2Perception, WithTheTurnCommitAHeadingTargetAtItsLimitStaysOnItsSide) {

@@ -227,13 +227,22 @@ void checkScene(Scene& s, Context& ctx, SceneReaders& r) {
   }
   // The turn commit's unwrapped bearings need the saturating target sum; the wrapped sum
   // would undo them.
-  if (s.social.align_turn_commit && !s.social.integrator.saturating_sum) {
+  if (s.social.align_turn_commit && !s.social.integrator.saturating_sum &&
+      !(s.social.integrator.heading_decay_time > 0)) {
     const TableReader& social = t.at("social");
     ctx.error(social.whereOf("saturating_target"),
               social.label("saturating_target") + "must be true with align_turn_commit = true (" +
                   social.whereOf("align_turn_commit") +
                   "), whose unwrapped bearings the wrapped sum would undo; remove "
                   "saturating_target = false or set align_turn_commit = false");
+  }
+  // The level lead changes the lead; without one it would do nothing.
+  if (s.social.level_lead && !(s.social.align_lead_time > 0)) {
+    const TableReader& social = t.at("social");
+    ctx.error(social.whereOf("level_lead"),
+              social.label("level_lead") + "needs align_lead_time > 0 (" +
+                  social.whereOf("align_lead_time") +
+                  "), the lead it changes; remove level_lead or set align_lead_time");
   }
   if (s.social.align_turn_commit && s.social.level_lead) {
     const TableReader& social = t.at("social");

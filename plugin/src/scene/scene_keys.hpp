@@ -130,12 +130,14 @@ void socialKeys(V& v, Scene& s) {
   v.boolean("align_turn_commit", p.align_turn_commit,
             "integrating: a bird whose neighbours' heading lies behind it keeps turning the side "
             "it turns while that heading passes its tail (up to 3 pi/2 of turn), instead of "
-            "reversing its turn (its heading target's sum then saturates at the 90-degree limit "
-            "instead of wrapping); false = the paper's bearing in (-pi, pi] (ours)");
+            "reversing its turn (it needs saturating_target = true, the default, so that its "
+            "heading target stays at the 90-degree limit instead of wrapping); false = the "
+            "paper's bearing in (-pi, pi] (ours)");
   v.boolean("level_lead", p.level_lead,
             "integrating: the alignment lead differentiates the neighbours' bearing seen from the "
             "direction of motion, wings level, so the body's own rotation does not feed it (the "
-            "term itself stays in bearing_frame); not with align_turn_commit (ours, off)");
+            "term itself stays in bearing_frame); needs align_lead_time > 0; not with "
+            "align_turn_commit (ours, off)");
   v.number("cohesion", p.cohesion, atLeast(0), "",
            "k_cohes (App. A): toward the neighbours' centroid");
   v.number("boundary", p.boundary, atLeast(0), "",

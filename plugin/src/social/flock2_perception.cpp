@@ -48,7 +48,9 @@ Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox
                                    const AltitudeLimits& limits)
     : params_(params), box_(box), limits_(limits) {
   // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that.
-  if (params_.align_turn_commit && !params_.integrator.saturating_sum) {
+  // (A heading leak always saturates the sum.)
+  if (params_.align_turn_commit && !params_.integrator.saturating_sum &&
+      !(params_.integrator.heading_decay_time > 0)) {
     throw std::invalid_argument(
         "social parameters: align_turn_commit needs integrator.saturating_sum = true (the scene "
         "key social.saturating_target)");

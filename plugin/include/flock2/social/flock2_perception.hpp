@@ -23,9 +23,11 @@ namespace flock2 {
 /// substeps earlier (zero for the first D substeps: nothing seen yet); terms a DemandChain adds
 /// after it are not delayed. With an alignment lead or the turn commit
 /// (SocialParams::tracksAlignment()) it keeps each bird's last bearing to its neighbours' mean
-/// velocity; with the commit the increments' yaw is not wrapped and the heading target's sum
-/// saturates (TargetIntegratorParams::saturating_sum, the default since stop 26; the
-/// constructor throws std::invalid_argument for the commit with it off).
+/// velocity (seen from the direction of motion with SocialParams::level_lead); with the commit
+/// the increments' yaw is not wrapped and the heading target's sum saturates
+/// (TargetIntegratorParams::saturating_sum, the default since stop 26). The constructor throws
+/// std::invalid_argument for the commit with a wrapping sum (saturating_sum off and no heading
+/// leak) or with level_lead.
 class Flock2Perception final : public TurnDemandSource {
  public:
   Flock2Perception(const SocialParams& params, const PeriodicBox& box,
@@ -69,8 +71,9 @@ class Flock2Perception final : public TurnDemandSource {
   // The vision delay line: D substeps x birds sums, slot `delay_slot_` the oldest.
   std::vector<TurnDemand> delayed_;
   std::size_t delay_slot_ = 0;
-  // Per bird, the bearing to the neighbours' mean velocity of the last substep [rad]
-  // (lead or commit only); NaN yaw when there was none.
+  // Per bird, the bearing to the neighbours' mean velocity of the last substep [rad], in the
+  // bearing frame or, with level_lead, from the direction of motion (lead or commit only); NaN
+  // yaw when there was none.
   std::vector<TurnDemand> last_align_;
   Vec3 centroid_ = Vec3::Zero();
 };

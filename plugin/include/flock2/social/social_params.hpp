@@ -77,8 +77,8 @@ struct SocialParams {
   /// rotation by the attitude servo then does not feed the lead (docs/murmuration/readings.md,
   /// stop 27: at k_r 50 ms and dt 5 ms that feedback makes the flock's angular acceleration 12x
   /// rougher than without the lead). The term itself stays in bearing_frame. Ours, a named
-  /// option (off); integrating reading only; not with align_turn_commit, whose unwrapping
-  /// tracks the term's own bearing.
+  /// option (off); integrating reading only; needs align_lead_time > 0 (the scene refuses it
+  /// without); not with align_turn_commit, whose unwrapping tracks the term's own bearing.
   bool level_lead = false;
   /// Floor on d in the avoidance weight 1/d [m]. Ours: 0.2 m, a starling's body length, so a
   /// bird at or under one body length avoids at the strength it has at one body length.
