@@ -227,8 +227,7 @@ void checkScene(Scene& s, Context& ctx, SceneReaders& r) {
   }
   // The turn commit's unwrapped bearings need the saturating target sum; the wrapped sum
   // would undo them.
-  if (s.social.align_turn_commit && !s.social.integrator.saturating_sum &&
-      !(s.social.integrator.heading_decay_time > 0)) {
+  if (s.social.align_turn_commit && !s.social.integrator.saturates()) {
     const TableReader& social = t.at("social");
     ctx.error(social.whereOf("saturating_target"),
               social.label("saturating_target") + "must be true with align_turn_commit = true (" +

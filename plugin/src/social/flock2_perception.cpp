@@ -48,9 +48,7 @@ Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox
                                    const AltitudeLimits& limits)
     : params_(params), box_(box), limits_(limits) {
   // The turn commit's bearings may pass +-pi; the author's wrapped target sum would undo that.
-  // (A heading leak always saturates the sum.)
-  if (params_.align_turn_commit && !params_.integrator.saturating_sum &&
-      !(params_.integrator.heading_decay_time > 0)) {
+  if (params_.align_turn_commit && !params_.integrator.saturates()) {
     throw std::invalid_argument(
         "social parameters: align_turn_commit needs integrator.saturating_sum = true (the scene "
         "key social.saturating_target)");
@@ -219,7 +217,12 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       if (lead) {
         const Vec3 mean = mean_velocity / k;
         TurnDemand level;
-        if (p.level_lead) level = seenFrom(levelOrientationOr(motion, s.orientation[i]), mean);
+        // Under bearing_frame "motion" q is already the level frame.
+        if (p.level_lead) {
+          level = p.bearing_frame == BearingFrame::kMotion
+                      ? seenFrom(q, mean)
+                      : seenFrom(levelOrientationOr(motion, s.orientation[i]), mean);
+        }
         add(alignmentWithLead(seenFrom(q, mean), p.level_lead ? &level : nullptr,
                               last_align_[std::size_t(i)], p.align, lead_steps,
                               p.align_turn_commit));

@@ -49,6 +49,9 @@ struct TargetIntegratorParams {
   bool saturating_sum = true;
   double pitch_min = -40.0 * 3.14159265358979323846 / 180;  ///< [rad], the author's pitch_min
   double pitch_max = 20.0 * 3.14159265358979323846 / 180;   ///< [rad], the author's pitch_max
+
+  /// True when the heading target's sum saturates: saturating_sum, or any heading leak.
+  bool saturates() const { return saturating_sum || heading_decay_time > 0; }
 };
 
 /// One bird's targets. The heading target is NaN until the first substep sets it to the bird's
