@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace flock2 {
@@ -29,6 +30,30 @@ TEST(FlockOrder, IsotropicVelocitiesGiveOneOverRootN) {
     mean += n * phi * phi / trials;
   }
   EXPECT_NEAR(mean, 1.0, 0.15);
+}
+
+TEST(FlockOrder, ARotatingRingMillsAndATranslatingOneDoesNot) {
+  // Birds on a horizontal ring of radius 20 m flying tangentially: a mill, polarization ~0.
+  std::vector<Vec3> p, v_mill, v_line;
+  const int n = 360;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    p.push_back(Vec3(50 + 20 * std::cos(a), 100, 20 * std::sin(a)));
+    v_mill.push_back(10.0 * Vec3(-std::sin(a), 0, std::cos(a)));
+    v_line.push_back(Vec3(10, 0, 0));
+  }
+  const FlockOrder mill = measureOrder(v_mill, p);
+  EXPECT_NEAR(mill.milling, 1.0, 1e-12);
+  EXPECT_NEAR(mill.polarization, 0.0, 1e-12);
+  // The same ring translating: r^ x v^ cancels around the ring.
+  const FlockOrder line = measureOrder(v_line, p);
+  EXPECT_NEAR(line.milling, 0.0, 1e-12);
+  EXPECT_NEAR(line.polarization, 1.0, 1e-12);
+  // Half the ring reversed: each half's turning cancels the other's.
+  for (int i = 0; i < n / 2; ++i) v_mill[std::size_t(2 * i)] = -v_mill[std::size_t(2 * i)];
+  EXPECT_NEAR(measureOrder(v_mill, p).milling, 0.0, 1e-12);
+  // Without positions there is no milling.
+  EXPECT_EQ(measureOrder(v_line).milling, 0.0);
 }
 
 }  // namespace

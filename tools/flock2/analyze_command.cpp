@@ -535,10 +535,14 @@ int runAnalyze(const AnalyzeOptions& o) {
       md << fieldTable(values);
       const Stats fraction = statsOf(values["flock_fraction"], false);
       const Stats subflocks = statsOf(values["subflocks"], false);
+      const Stats milling = statsOf(values["milling"], false);
       md << "\nContext (no field value): the flock holds " << number(fraction.mean)
-         << " of the birds on average, with " << number(subflocks.mean)
-         << " sub-flocks of at least " << fp.min_subflock << " birds; between snapshots " << splits
-         << " splits and " << merges << " merges of parts of at least " << o.event_min
+         << " of the birds on average, its milling |⟨r̂ × v̂⟩| (Couzin et al. 2002; 1 a "
+            "rotating mill, ~0 a translating flock) is "
+         << number(milling.mean) << " [" << number(milling.min) << ", " << number(milling.max)
+         << "], with " << number(subflocks.mean) << " sub-flocks of at least " << fp.min_subflock
+         << " birds; between snapshots " << splits << " splits and " << merges
+         << " merges of parts of at least " << o.event_min
          << " birds (cluster_events.csv); ξ against L was fitted through the origin over "
          << xi_L.size() << " (cluster, snapshot) points of clusters of at least "
          << fp.correlation_min_birds << " birds (speed: slope "

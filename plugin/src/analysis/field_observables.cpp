@@ -31,7 +31,7 @@ FieldObservables measureField(std::span<const Vec3> positions, std::span<const V
       const FlockBorder border(p, params.border_samples);
       f.hull_volume = border.volume();
       f.spacing = measureSpacing(p, border, params.spacing);
-      f.order = measureOrder(v);
+      f.order = measureOrder(v, p);
       f.shape = measureShape(p, f.order.mean_velocity, params.gravity);
     }
     f.correlations.push_back(
@@ -74,6 +74,7 @@ const std::vector<std::string>& observableColumns() {
                        "velocity_long_axis_deg",
                        "velocity_thin_axis_deg",
                        "polarization",
+                       "milling",
                        "mean_speed_mps",
                        "speed_sd_mps",
                        "flock_size_L_m",
@@ -124,6 +125,7 @@ std::vector<double> observableValues(double time, const FieldObservables& f) {
                      sh.velocity_to_long_axis_deg,
                      sh.velocity_to_thin_axis_deg,
                      f.order.polarization,
+                     f.order.milling,
                      f.order.mean_speed,
                      f.order.speed_spread,
                      L,

@@ -1,5 +1,5 @@
 #pragma once
-// How ordered a flock's motion is: polarization and the spread of speeds.
+// How ordered a flock's motion is: polarization, milling and the spread of speeds.
 
 #include <span>
 
@@ -13,9 +13,15 @@ struct FlockOrder {
   Vec3 mean_velocity = Vec3::Zero();  ///< V = (1/N) sum v_i [m/s]
   double mean_speed = 0;              ///< (1/N) sum |v_i| [m/s]
   double speed_spread = 0;            ///< standard deviation of |v_i| [m/s]
+  /// Milling m = |sum of r^_i x v^_i| / N, r^_i the unit vector from the centroid to bird i
+  /// (Couzin et al. 2002, J. Theor. Biol. 218, the group's angular momentum): 1 a rotating
+  /// mill, ~0 a translating flock; 0 when no positions were given.
+  double milling = 0;
 };
 
-/// Order of `velocities` [m/s]; birds at rest count in N but add no direction.
-FlockOrder measureOrder(std::span<const Vec3> velocities);
+/// Order of `velocities` [m/s]; birds at rest count in N but add no direction. With
+/// `positions` [m] (one per velocity, in one periodic image) the milling too; a bird at the
+/// centroid adds no direction to it.
+FlockOrder measureOrder(std::span<const Vec3> velocities, std::span<const Vec3> positions = {});
 
 }  // namespace flock2
