@@ -209,8 +209,8 @@ class Simulation:
 
     def observables(self):
         """The field observables of the flock now (the observables.csv row: spacing r1..r10
-        with the border correction, density, shape I1..I3 and angles, polarization, correlation
-        lengths ...; README, "Field observables"), as a dict, measured with the scene's
+        with the border correction, density, shape I1..I3 and angles, polarization, milling,
+        correlation lengths ...; README, "Field observables"), as a dict, measured with the scene's
         output.cluster_distance and output.min_subflock. Costs about 0.1 s at 5,000 birds."""
         return self._native.observables()
 

@@ -53,4 +53,9 @@ for f in sweep_polarization.png sweep_mean_nn_distance_m.png; do
   [ -s "$out/$f" ] || { echo "FAIL: missing $f"; exit 1; }
 done
 [ ! -e "$out/sweep_spectral_events.png" ] || { echo "FAIL: a figure of a metric no run measured"; exit 1; }
+# Another --set into the same folder is refused: its finished runs are not this sweep's.
+"$flock2" "${args[@]}" --set flock.0.count=70 > "$out.other" 2>&1 &&
+  { echo "FAIL: a different sweep resumed into the folder"; cat "$out.other"; exit 1; }
+grep -q "holds another sweep" "$out.other" || { echo "FAIL: refusal message"; cat "$out.other"; exit 1; }
+grep -q "give another --out" "$out.other" || { echo "FAIL: refusal names no fix"; exit 1; }
 echo "sweep resume complete"

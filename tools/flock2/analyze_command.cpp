@@ -249,6 +249,16 @@ std::string fieldTable(const std::map<std::string, std::vector<double>>& values)
   return md.str();
 }
 
+// The flock's milling over the snapshots or rows, for field.md (no field value).
+std::string millingText(const std::map<std::string, std::vector<double>>& values) {
+  const auto it = values.find("milling");
+  const Stats m = it == values.end() ? Stats{} : statsOf(it->second, false);
+  const std::string what =
+      "its milling |⟨r̂ × v̂⟩| (Couzin et al. 2002; 1 a rotating mill, ~0 a translating flock) ";
+  if (m.n == 0) return what + "is not in the data";
+  return what + "is " + number(m.mean) + " [" + number(m.min) + ", " + number(m.max) + "]";
+}
+
 }  // namespace
 
 int runAnalyze(const AnalyzeOptions& o) {
@@ -294,8 +304,8 @@ int runAnalyze(const AnalyzeOptions& o) {
          << scene.birdCount() << " birds; " << rows << " rows of the run's observables.csv from "
          << number(values["time_s"].front()) << " to " << number(values["time_s"].back())
          << " s. This run: mean ± s.d. over the rows [min, max].\n\n"
-         << fieldTable(values)
-         << "\nNo trajectory (set output.trajectory_every): no C(r) curves, ξ against L fit, "
+         << fieldTable(values) << "\nContext (no field value): " << millingText(values)
+         << ".\n\nNo trajectory (set output.trajectory_every): no C(r) curves, ξ against L fit, "
             "turn propagation or kymograph.\n";
       std::ofstream(out / "field.md") << md.str();
       std::printf("analyze: %ld rows of %s -> %s\n%s", rows, (dir / "observables.csv").c_str(),
@@ -535,12 +545,9 @@ int runAnalyze(const AnalyzeOptions& o) {
       md << fieldTable(values);
       const Stats fraction = statsOf(values["flock_fraction"], false);
       const Stats subflocks = statsOf(values["subflocks"], false);
-      const Stats milling = statsOf(values["milling"], false);
       md << "\nContext (no field value): the flock holds " << number(fraction.mean)
-         << " of the birds on average, its milling |⟨r̂ × v̂⟩| (Couzin et al. 2002; 1 a "
-            "rotating mill, ~0 a translating flock) is "
-         << number(milling.mean) << " [" << number(milling.min) << ", " << number(milling.max)
-         << "], with " << number(subflocks.mean) << " sub-flocks of at least " << fp.min_subflock
+         << " of the birds on average, " << millingText(values) << ", with "
+         << number(subflocks.mean) << " sub-flocks of at least " << fp.min_subflock
          << " birds; between snapshots " << splits << " splits and " << merges
          << " merges of parts of at least " << o.event_min
          << " birds (cluster_events.csv); ξ against L was fitted through the origin over "

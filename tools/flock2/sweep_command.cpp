@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -214,6 +215,27 @@ int runSweep(const SweepOptions& o) {
   if (!o.sets.empty()) {
     collect += " --set";
     for (const std::string& set : o.sets) collect += " " + quoted(set);
+  }
+  // A folder holds one sweep: its finished runs are reused by their summary.csv alone, so a
+  // sweep with another scene, key or --set must not resume into it.
+  {
+    std::string definition = "scene " + scene_path + "\nvary " + o.vary + "\n";
+    for (const std::string& set : o.sets) definition += "set " + set + "\n";
+    const fs::path file = out / "sweep-definition.txt";
+    if (fs::exists(file)) {
+      std::ifstream in(file);
+      const std::string held((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      if (held != definition) {
+        std::fprintf(stderr,
+                     "error: %s holds another sweep, whose runs this one would reuse as its own:\n"
+                     "%sthis one is\n%sgive another --out, or delete the folder to start again\n",
+                     out.c_str(), held.c_str(), definition.c_str());
+        return 2;
+      }
+    } else {
+      std::ofstream(file) << definition;
+    }
   }
   writeJobFiles(out, program, variants, o.vary, scene_path, collect, base);
   std::size_t done = 0;

@@ -20,8 +20,9 @@ struct FlockOrder {
 };
 
 /// Order of `velocities` [m/s]; birds at rest count in N but add no direction. With
-/// `positions` [m] (one per velocity, in one periodic image) the milling too; a bird at the
-/// centroid adds no direction to it.
+/// `positions` [m] (one per velocity, unwrapped into one image: a flock as wide as a periodic
+/// box has no single image, and its centroid then depends on the unwrapping) the milling too;
+/// a bird at the centroid, or at rest, counts in N but adds no direction to it.
 FlockOrder measureOrder(std::span<const Vec3> velocities, std::span<const Vec3> positions = {});
 
 }  // namespace flock2
