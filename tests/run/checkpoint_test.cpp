@@ -238,7 +238,7 @@ TEST(CheckpointFile, AnotherFormatVersionIsRefused) {
   const fs::path dir = stoppedRun("version");
   patch(dir / kCheckpointFile, 8, 0x63);  // the format version follows the 8-byte magic
   const std::string why = refusal(dir);
-  EXPECT_NE(why.find("checkpoint format version 99, but this flock2 reads version 2"),
+  EXPECT_NE(why.find("checkpoint format version 99, but this flock2 reads version 3"),
             std::string::npos)
       << why;
 }

@@ -166,6 +166,16 @@ TEST(SceneLoader, PerceptionReadings) {
                              .socialParams();
   EXPECT_EQ(c.boundary_weight, BoundaryWeight::kCentrality);
   EXPECT_EQ(c.centrality_floor, 0.35);
+  // The trim's time constant belongs to the trimmed frame alone, and survives a round trip.
+  const Scene tr =
+      parseScene(kMinimal, "t.toml",
+                 std::vector<std::string>{"social.bearing_frame=trimmed", "social.trim_time=0.5"});
+  EXPECT_EQ(tr.socialParams().bearing_frame, BearingFrame::kTrimmed);
+  EXPECT_EQ(parseScene(resolvedSceneToml(tr), "r.toml").socialParams().trim_time, 0.5);
+  EXPECT_NE(failure(kMinimal, {"social.trim_time=0.5"})
+                .find("[social] trim_time: does not apply to bearing_frame = \"body\" (only to "
+                      "bearing_frame = \"trimmed\")"),
+            std::string::npos);
   EXPECT_EQ(c.boundary_centroid, BoundaryCentroid::kNeighbours);
   EXPECT_NE(
       failure(kMinimal, {"social.centrality_floor=1"}).find("expected a number in [0.0, 1.0)"),

@@ -22,10 +22,13 @@ count = 10
 )";
 
 // The scene an entry of an array table needs: an obstacle of a shape the key applies to, or a
-// predator.
+// predator; or the setting a key applies under (social.trim_time).
 std::string baseFor(const KeyInfo& k) {
   std::string text = kBase;
   if (k.table == "predator") text += "\n[[predator]]\n";
+  // The trim's time constant applies only in the trimmed bearing frame.
+  if (k.table == "social" && k.key == "trim_time")
+    text += "\n[social]\nbearing_frame = \"trimmed\"\n";
   if (k.table != "obstacle") return text;
   const std::string mesh = std::string(FLOCK2_SOURCE_DIR) + "/meshes/tower.obj";
   if (k.key == "mesh" || k.key == "convex" || k.key == "scale")

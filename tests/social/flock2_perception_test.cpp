@@ -46,6 +46,24 @@ struct Fixture {
   }
 };
 
+// Bird 0 at 50 m with `orientation`, flying as every bird does (+x unless a test changes it),
+// with one neighbour at `neighbour`, its nearest; the frame and the terms are the test's.
+Fixture withOneNeighbour(const Vec3& neighbour, const Quat& orientation) {
+  Fixture f({Vec3(0, 50, 0), neighbour});
+  f.snapshot.orientation[0] = orientation;
+  f.neighbours.count[0] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  return f;
+}
+
+// In f's bearing frame a neighbour flying as bird 0 does is straight ahead: no alignment demand.
+void expectNoAlignmentBearing(Fixture& f) {
+  f.params.align = 0.6;
+  EXPECT_NEAR(f.demandOfBird0().pitch, 0.0, 1e-12);
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
+  f.params.align = 0.0;
+}
+
 TEST(Flock2Perception, TheDemandIsTheSumOfEveryTermOnTheSphere) {
   // Bird 0 at 8 m above the ground band's top, with 3 neighbours around it and a flock centroid
   // far behind: avoidance, alignment, cohesion, boundary and the ground band all act at once.
@@ -233,19 +251,13 @@ TEST(Flock2Perception, InTheMotionFrameTheAngleOfAttackIsNotABearing) {
 TEST(Flock2Perception, TheFlowFrameTakesOutTheAngleOfAttackAndKeepsTheRoll) {
   // Bird 0 flies along +x, its body nose-up by alpha and then banked by phi about the flow; its
   // neighbour flies parallel, 3 m ahead and 3 m above.
-  Fixture f({Vec3(0, 50, 0), Vec3(3, 53, 0)});
   const double alpha = 0.05, phi = 0.4;
-  f.snapshot.orientation[0] =
-      Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())) * Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ()));
-  f.neighbours.count[0] = 1;
-  f.neighbours.nearest[0][0] = 1;
+  Fixture f = withOneNeighbour(Vec3(3, 53, 0), Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())) *
+                                                   Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ())));
   f.params.bearing_frame = BearingFrame::kFlow;
-  // The parallel velocity lies along the flow: no alignment demand, the alpha is gone.
-  f.params.align = 0.6;
-  EXPECT_NEAR(f.demandOfBird0().pitch, 0.0, 1e-12);
-  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
+  // The parallel velocity lies along the flow: the alpha is gone.
+  expectNoAlignmentBearing(f);
   // The offset (3, 3, 0) seen from the flow rolled by phi: (3, 3 cos phi, -3 sin phi).
-  f.params.align = 0.0;
   f.params.cohesion = 1.0;
   const TurnDemand flow = f.demandOfBird0();
   EXPECT_NEAR(flow.yaw, std::atan2(-3 * std::sin(phi), 3.0), 1e-12);
@@ -254,6 +266,92 @@ TEST(Flock2Perception, TheFlowFrameTakesOutTheAngleOfAttackAndKeepsTheRoll) {
   f.params.bearing_frame = BearingFrame::kMotion;
   EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
   EXPECT_NEAR(f.demandOfBird0().pitch, std::numbers::pi / 4, 1e-12);
+}
+
+TEST(Flock2Perception, TheTrimmedFrameTakesOutTheSteadyAngleOfAttackOverTheTrimTime) {
+  // Bird 0 flies along +x nose-up by alpha; its neighbour flies parallel, 3 m to the side.
+  Fixture f({Vec3(0, 50, 0), Vec3(0, 50, 3)});
+  const double alpha0 = 0.05, alpha1 = 0.08, dt = 0.005, trim_time = 1.0;
+  f.snapshot.orientation[0] = Quat(Eigen::AngleAxisd(alpha0, Vec3::UnitZ()));
+  f.neighbours.count[0] = 1;
+  f.neighbours.nearest[0][0] = 1;
+  f.params.align = 0.6;
+  f.params.bearing_frame = BearingFrame::kTrimmed;
+  f.params.trim_time = trim_time;
+  Flock2Perception perception(f.params, f.box, AltitudeLimits{});
+  perception.resize(2);
+  std::vector<TurnDemand> demands(2);
+  const SubstepView view{f.snapshot, &f.neighbours, 0.0, dt, 1};
+  // The first substep trims by the bird's own angle of attack: the parallel velocity is ahead.
+  perception.computeDemands(view, demands);
+  EXPECT_NEAR(demands[0].pitch, 0.0, 1e-12);
+  EXPECT_NEAR(demands[0].yaw, 0.0, 1e-12);
+  // The nose comes up by 0.03 rad: at first that is a bearing, then the trim takes it out as
+  // exp(-t / trim_time).
+  f.snapshot.orientation[0] = Quat(Eigen::AngleAxisd(alpha1, Vec3::UnitZ()));
+  const double keep = std::exp(-dt / trim_time);
+  perception.computeDemands(view, demands);
+  EXPECT_NEAR(demands[0].pitch, -0.6 * (alpha1 - alpha0) * keep, 1e-12);
+  StateWriter out;
+  perception.saveState(out);
+  for (int k = 1; k < 200; ++k) perception.computeDemands(view, demands);
+  EXPECT_NEAR(demands[0].pitch, -0.6 * (alpha1 - alpha0) * std::exp(-200 * dt / trim_time), 1e-9);
+  // A checkpoint carries the trim: restored after the second substep, 199 more give the same.
+  Flock2Perception restored(f.params, f.box, AltitudeLimits{});
+  restored.resize(2);
+  StateReader in(out.bytes().data(), out.bytes().size(), "test");
+  restored.loadState(in);
+  std::vector<TurnDemand> restored_demands(2);
+  for (int k = 1; k < 200; ++k) restored.computeDemands(view, restored_demands);
+  EXPECT_EQ(demands[0].pitch, restored_demands[0].pitch);
+  // The body frame sees the whole angle of attack, always.
+  f.params.bearing_frame = BearingFrame::kBody;
+  EXPECT_NEAR(f.demandOfBird0().pitch, -0.6 * alpha1, 1e-12);
+}
+
+TEST(Flock2Perception, TheTrimmedFrameKeepsTheRoll) {
+  // As the flow frame's test: nose-up by alpha, banked by phi about the flow; a neighbour 3 m
+  // ahead and 3 m above. Trimmed by the whole alpha, the frame is the flow frame.
+  const double alpha = 0.05, phi = 0.4;
+  Fixture f = withOneNeighbour(Vec3(3, 53, 0), Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())) *
+                                                   Quat(Eigen::AngleAxisd(alpha, Vec3::UnitZ())));
+  f.params.cohesion = 1.0;
+  f.params.bearing_frame = BearingFrame::kTrimmed;
+  const TurnDemand trimmed = f.demandOfBird0();
+  EXPECT_NEAR(trimmed.yaw, std::atan2(-3 * std::sin(phi), 3.0), 1e-12);
+  EXPECT_NEAR(trimmed.pitch, std::asin(3 * std::cos(phi) / std::sqrt(18.0)), 1e-12);
+}
+
+TEST(Flock2Perception, TheHeadFrameKeepsTheBodysHeadingAndLevelsTheWings) {
+  // Bird 0 climbs at gamma along +x, its body banked by phi about its forward axis and pitched
+  // nose-up by gamma + alpha (so it faces along +x); its neighbour flies parallel, 3 m ahead and
+  // 3 m above.
+  const double alpha = 0.05, phi = 0.4, gamma = 0.1;
+  Fixture f =
+      withOneNeighbour(Vec3(3, 53, 0), Quat(Eigen::AngleAxisd(gamma + alpha, Vec3::UnitZ())) *
+                                           Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())));
+  for (Vec3& v : f.snapshot.velocity) v = 10 * Vec3(std::cos(gamma), std::sin(gamma), 0);
+  f.params.bearing_frame = BearingFrame::kHead;
+  // The parallel velocity lies along the head: neither the angle of attack nor the bank is a
+  // bearing.
+  expectNoAlignmentBearing(f);
+  // The offset (3, 3, 0) seen from the level head climbing at gamma: straight up, 45 - gamma.
+  f.params.cohesion = 1.0;
+  EXPECT_NEAR(f.demandOfBird0().yaw, 0.0, 1e-12);
+  EXPECT_NEAR(f.demandOfBird0().pitch, std::numbers::pi / 4 - gamma, 1e-12);
+  // The head faces the body's heading, not the motion's: yawed by beta (a sideslip), the
+  // body sees the parallel velocity beta to the side, and so does the head; wings level the
+  // motion frame does not.
+  const double beta = 0.2;
+  Fixture g = withOneNeighbour(Vec3(0, 50, 3), Quat(Eigen::AngleAxisd(beta, Vec3::UnitY())));
+  g.params.align = 1.0;
+  g.params.bearing_frame = BearingFrame::kBody;
+  const double body_yaw = g.demandOfBird0().yaw;
+  EXPECT_NEAR(body_yaw, beta, 1e-12);
+  g.params.bearing_frame = BearingFrame::kHead;
+  EXPECT_NEAR(g.demandOfBird0().yaw, body_yaw, 1e-12);
+  g.params.bearing_frame = BearingFrame::kMotion;
+  EXPECT_NEAR(g.demandOfBird0().yaw, 0.0, 1e-12);
 }
 
 // A chain term that asks every bird for a constant right turn [rad].

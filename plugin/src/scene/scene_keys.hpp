@@ -168,9 +168,19 @@ void socialKeys(V& v, Scene& s) {
            "the mean unit vector to the k nearest visible birds (ours, after Hildenbrandt et al. "
            "2010)");
   v.choice("bearing_frame", p.bearing_frame,
-           "where the terms measure bearings from: the body axes, the direction of motion with "
-           "wings level, or the body axes turned onto the direction of motion, roll kept "
-           "(\"flow\"; ours: both remove the angle of attack from the pitch bearings)");
+           "where the terms measure bearings from: \"body\" the body axes; \"motion\" the "
+           "direction of motion, wings level; \"flow\" the body axes turned onto the direction "
+           "of motion, roll kept; \"trimmed\" the body axes pitched down by the angle of attack "
+           "low-passed over trim_time; \"head\" a head held level, facing the body's heading "
+           "and pitched to the flight path (ours; all but \"body\" take the angle of attack "
+           "out of the pitch bearings, \"motion\" and \"head\" the bank too)");
+  const std::string frame = std::string("bearing_frame = \"") + nameOf(p.bearing_frame) + "\"";
+  v.appliesWhen(p.bearing_frame == BearingFrame::kTrimmed, "bearing_frame = \"trimmed\"",
+                frame.c_str());
+  v.number("trim_time", p.trim_time, above(0), "s",
+           "bearing_frame \"trimmed\": time constant of the low-pass of the angle of attack the "
+           "body axes are pitched down by (ours; only with that frame)");
+  v.appliesWhen(true, "", "");
   v.boolean("boundary_in_view", p.boundary_in_view,
             "the boundary term acts only while the centre it steers to lies inside the bird's "
             "field of view (fov); a bird at the front of a flock flies on (ours, after "

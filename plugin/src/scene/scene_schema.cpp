@@ -34,7 +34,8 @@ FLOCK2_NAMES(AvoidFalloff, {AvoidFalloff::kInverse, "inverse"},
 FLOCK2_NAMES(BoundaryWeight, {BoundaryWeight::kCount, "count"},
              {BoundaryWeight::kCentrality, "centrality"})
 FLOCK2_NAMES(BearingFrame, {BearingFrame::kBody, "body"}, {BearingFrame::kMotion, "motion"},
-             {BearingFrame::kFlow, "flow"})
+             {BearingFrame::kFlow, "flow"}, {BearingFrame::kTrimmed, "trimmed"},
+             {BearingFrame::kHead, "head"})
 FLOCK2_NAMES(TargetRule, {TargetRule::kNearest, "nearest"}, {TargetRule::kPeripheral, "peripheral"},
              {TargetRule::kIsolated, "isolated"})
 FLOCK2_NAMES(TrajectoryFormat, {TrajectoryFormat::kCsv, "csv"}, {TrajectoryFormat::kH5md, "h5md"})

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "flock2/flight/flight_model.hpp"
 #include "flock2/social/social_terms.hpp"
 
 namespace flock2 {
@@ -40,6 +41,16 @@ TurnDemand alignmentWithLead(TurnDemand bearing, const TurnDemand* level, TurnDe
   }
   last = tracked;
   return t;
+}
+
+// The head frame's forward axis: the body's heading about the vertical, pitched to the
+// flight-path angle of `motion` (unit). The body's forward when it points straight up or down.
+Vec3 headForward(const Vec3& body_forward, const Vec3& motion) {
+  Vec3 heading(body_forward.x(), 0.0, body_forward.z());
+  const double n = heading.norm();
+  if (!(n > 1e-9)) return body_forward;
+  const double climb = std::clamp(motion.y(), -1.0, 1.0);
+  return std::sqrt(1.0 - climb * climb) * heading / n + climb * kWorldUp;
 }
 
 }  // namespace
@@ -93,6 +104,7 @@ void Flock2Perception::saveState(StateWriter& out) const {
   out.putVector(delayed_);
   out.put(std::uint64_t(delay_slot_));
   out.putVector(last_align_);
+  out.putVector(trim_alpha_);
 }
 
 void Flock2Perception::loadState(StateReader& in) {
@@ -106,12 +118,16 @@ void Flock2Perception::loadState(StateReader& in) {
                           std::to_string(params_.perception_delay_steps));
   }
   in.getVector(last_align_, last_align_.size());
+  in.getVector(trim_alpha_, trim_alpha_.size());
 }
 
 void Flock2Perception::resize(std::size_t birds) {
   boundary_active_.resize(birds, 0);
   if (params_.targets == TargetReading::kIntegrating) targets_.resize(birds, TargetState{});
   if (params_.tracksAlignment()) last_align_.resize(birds, kNoAlignment);
+  if (params_.bearing_frame == BearingFrame::kTrimmed) {
+    trim_alpha_.resize(birds, std::numeric_limits<double>::quiet_NaN());
+  }
   // A bird added later has seen nothing yet: its delayed sums are zero.
   const std::size_t old_birds = params_.perception_delay_steps > 0
                                     ? delayed_.size() / std::size_t(params_.perception_delay_steps)
@@ -177,17 +193,33 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
   const bool lead = p.tracksAlignment();
   const double lead_steps = p.leadsAlignment() ? p.align_lead_time / view.dt : 0.0;
   assert((!lead || last_align_.size() == s.size()) && "Flock2Perception::resize() was not called");
+  const bool trimmed = p.bearing_frame == BearingFrame::kTrimmed;
+  assert((!trimmed || trim_alpha_.size() == s.size()) &&
+         "Flock2Perception::resize() was not called");
+  // The share of the gap the trim's low-pass closes per substep.
+  const double trim_gain = trimmed ? -std::expm1(-view.dt / p.trim_time) : 0.0;
 
 #pragma omp parallel for num_threads(view.threads) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3& pos = s.position[i];
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
     const Vec3 motion = motionDirection(s.velocity[i], frame);
+    // The trimmed frame's low-passed angle of attack, from the bird's first substep on.
+    double trim = 0.0;
+    if (trimmed) {
+      double& a = trim_alpha_[std::size_t(i)];
+      const double alpha = angleOfAttack(frame, motion);
+      a = std::isnan(a) ? alpha : a + trim_gain * (alpha - a);
+      trim = a;
+    }
     // The frame the bearings are measured in (SocialParams::bearing_frame).
     const Quat q = p.bearing_frame == BearingFrame::kMotion
                        ? levelOrientationOr(motion, s.orientation[i])
                    : p.bearing_frame == BearingFrame::kFlow
                        ? Quat(Quat::FromTwoVectors(frame.forward, motion) * s.orientation[i])
+                   : trimmed ? Quat(Eigen::AngleAxisd(-trim, frame.side) * s.orientation[i])
+                   : p.bearing_frame == BearingFrame::kHead
+                       ? levelOrientationOr(headForward(frame.forward, motion), s.orientation[i])
                        : s.orientation[i];
     TurnDemand sum;
     auto add = [&sum](const TurnDemand& t) {

@@ -15,7 +15,7 @@ namespace flock2 {
 
 /// The version of the checkpoint format this build writes and reads. A change to what any part
 /// saves (a new field, another order) raises it.
-inline constexpr std::uint32_t kCheckpointFormat = 2;
+inline constexpr std::uint32_t kCheckpointFormat = 3;
 
 /// The latest checkpoint of a run folder.
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";

@@ -43,7 +43,8 @@ class Flock2Perception final : public TurnDemandSource {
   /// this substep's increment of the bird's targets, and the demand is the targets' offset.
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
   /// Checkpoints: the integrating targets, the perception delay line (its sums and the slot
-  /// written next) and the last alignment bearings (lead or commit); what each substep
+  /// written next), the last alignment bearings (lead or commit) and the trimmed frame's
+  /// low-passed angles of attack; what each substep
   /// recomputes (boundary flags, the centroid) is not kept.
   void saveState(StateWriter& out) const override;
   /// See saveState(); throws CheckpointError for another bird count or delay, or a checkpoint
@@ -75,6 +76,9 @@ class Flock2Perception final : public TurnDemandSource {
   // bearing frame or, with level_lead, from the direction of motion (lead or commit only); NaN
   // yaw when there was none.
   std::vector<TurnDemand> last_align_;
+  // Per bird, the low-passed angle of attack [rad] the trimmed bearing frame pitches the body
+  // axes down by (bearing_frame kTrimmed only); NaN until the bird's first substep.
+  std::vector<double> trim_alpha_;
   Vec3 centroid_ = Vec3::Zero();
 };
 

@@ -26,6 +26,13 @@ enum class BearingFrame {
   /// forward lies along the direction of motion: the body's roll kept, the angle of attack taken
   /// out of the pitch bearings
   kFlow,
+  /// its body axes pitched nose-down about the body side by its angle of attack low-passed over
+  /// SocialParams::trim_time: the steady angle of attack taken out of the pitch bearings, the
+  /// body's roll and its fast pitching kept
+  kTrimmed,
+  /// a head held level (birds stabilise the head against the body's roll and pitch): facing the
+  /// body's heading about the vertical, pitched to the flight-path angle, wings level
+  kHead,
 };
 
 /// How the avoidance weight falls with the distance d to the nearest bird
@@ -111,6 +118,11 @@ struct SocialParams {
   /// from the direction of motion, wings level, which is what the integrating targets (a
   /// heading about the vertical and a flight-path angle) are.
   BearingFrame bearing_frame = BearingFrame::kBody;
+  /// Time constant of the low-pass of the angle of attack that bearing_frame kTrimmed pitches
+  /// the body axes down by [s]. Ours (1 s: slower than the rolling of 3-4 Hz and the attitude
+  /// servo, faster than the flock's sink of 0.4 m/s builds up; not fitted). Used by kTrimmed
+  /// only (the scene refuses the key with another frame).
+  double trim_time = 1.0;
   /// Under the centrality weight: the centrality below which a bird is not peripheral; the
   /// weight is k_bound ((C - floor) / (1 - floor))^2 above it. 0 = k_bound C^2 (Hildenbrandt
   /// 2010's weighting); their border threshold is C >= 0.35. Random neighbours give C about
