@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Where a flock's climb or sink comes from: the alignment term's pitch bearing in four frames.
+"""Where a flock's climb or sink comes from: the alignment term's pitch bearing in three frames.
 
 A probe for docs/murmuration/readings.md (stop 30), not part of the suite. It reads a run's
 trajectory.csv (`flock2 run SCENE --set output.trajectory_every=20 ...`) and, for every snapshot
@@ -8,11 +8,12 @@ neighbour search of the default scenes: k 7, R 10 m, 290 degrees, the 200 m box 
 and z; obstacles are not seen), takes their mean velocity, and reports the flock means of
 
 - the pitch bearing [deg] of that velocity seen from the body axes, from the flow frame (the
-  body turned about its side axis onto the direction of motion: angle of attack out, bank kept)
-  and from the level frame (the direction of motion, wings level), the bearing the alignment
-  term adds k_align times of to the pitch target every substep;
-- the angle of attack alpha, the flight-path angle gamma and |bank| [deg], the vertical speed
-  [m/s] and the speed [m/s].
+  body turned about its own side axis by the angle of attack: angle of attack out, bank kept;
+  the perception's "flow" frame turns the shortest way instead, which differs only under
+  sideslip) and from the level frame (the direction of motion, wings level), the bearing the
+  alignment term adds k_align times of to the pitch target every substep;
+- the angle of attack alpha, the flight-path angle gamma and |bank| [deg] (asin of the side
+  axis' vertical component), the vertical speed [m/s] and the speed [m/s].
 
 Usage: pitch_budget.py RUN [T0 T1]   (defaults 10 30 s; needs numpy and scipy)
 """
@@ -39,8 +40,8 @@ def rotation(qw, qx, qy, qz):
     return m
 
 
-def pitch_of(forward, up, d):
-    """Pitch [rad] of directions d in frames given by their forward and up axes."""
+def pitch_of(up, d):
+    """Pitch [rad] of directions d in frames with these up axes (asin of the up component)."""
     n = np.linalg.norm(d, axis=1)
     return np.arcsin(np.clip((up * d).sum(1) / n, -1, 1))
 
@@ -79,9 +80,9 @@ def snapshot_means(s):
     level_up = np.cross(level_side, motion)
     m, k = mean[seen], seen
     return [
-        np.degrees(pitch_of(fwd[k], up[k], m).mean()),
-        np.degrees(pitch_of(None, flow_up[k], m).mean()),
-        np.degrees(pitch_of(None, level_up[k], m).mean()),
+        np.degrees(pitch_of(up[k], m).mean()),
+        np.degrees(pitch_of(flow_up[k], m).mean()),
+        np.degrees(pitch_of(level_up[k], m).mean()),
         np.degrees(alpha.mean()),
         np.degrees(gamma.mean()),
         np.degrees(np.abs(bank).mean()),

@@ -352,6 +352,23 @@ TEST(Flock2Perception, TheHeadFrameKeepsTheBodysHeadingAndLevelsTheWings) {
   EXPECT_NEAR(g.demandOfBird0().yaw, body_yaw, 1e-12);
   g.params.bearing_frame = BearingFrame::kMotion;
   EXPECT_NEAR(g.demandOfBird0().yaw, 0.0, 1e-12);
+  // All at once: climbing at gamma along +x, the body banked by phi, nose-up by gamma + alpha
+  // and yawed by beta. The head, at heading beta and elevation gamma, sees the parallel velocity
+  // (cos gamma, sin gamma, 0) whatever the bank and the angle of attack.
+  Fixture h =
+      withOneNeighbour(Vec3(0, 50, 3), Quat(Eigen::AngleAxisd(beta, Vec3::UnitY())) *
+                                           Quat(Eigen::AngleAxisd(gamma + alpha, Vec3::UnitZ())) *
+                                           Quat(Eigen::AngleAxisd(phi, Vec3::UnitX())));
+  for (Vec3& v : h.snapshot.velocity) v = 10 * Vec3(std::cos(gamma), std::sin(gamma), 0);
+  h.params.align = 1.0;
+  h.params.bearing_frame = BearingFrame::kHead;
+  const double cg = std::cos(gamma), sg = std::sin(gamma);
+  EXPECT_NEAR(h.demandOfBird0().yaw,
+              std::atan2(cg * std::sin(beta), cg * cg * std::cos(beta) + sg * sg), 1e-12);
+  EXPECT_NEAR(h.demandOfBird0().pitch, std::asin(sg * cg * (1 - std::cos(beta))), 1e-12);
+  // The body frame sees the bank and the angle of attack in the same velocity's pitch.
+  h.params.bearing_frame = BearingFrame::kBody;
+  EXPECT_GT(std::abs(h.demandOfBird0().pitch), 0.5 * alpha);
 }
 
 // A chain term that asks every bird for a constant right turn [rad].

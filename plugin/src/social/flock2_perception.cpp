@@ -204,12 +204,13 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
     const Vec3& pos = s.position[i];
     const BodyFrame frame = BodyFrame::of(s.orientation[i]);
     const Vec3 motion = motionDirection(s.velocity[i], frame);
-    // The trimmed frame's low-passed angle of attack, from the bird's first substep on.
+    // The trimmed frame's low-passed angle of attack, from the bird's first substep on (the
+    // angle to the direction of motion over the ground: the angle of attack without wind).
     double trim = 0.0;
     if (trimmed) {
       double& a = trim_alpha_[std::size_t(i)];
       const double alpha = angleOfAttack(frame, motion);
-      a = std::isnan(a) ? alpha : a + trim_gain * (alpha - a);
+      a = std::isnan(a) ? alpha : a + trim_gain * wrapAngle(alpha - a);
       trim = a;
     }
     // The frame the bearings are measured in (SocialParams::bearing_frame).

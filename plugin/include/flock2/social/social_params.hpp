@@ -31,7 +31,8 @@ enum class BearingFrame {
   /// body's roll and its fast pitching kept
   kTrimmed,
   /// a head held level (birds stabilise the head against the body's roll and pitch): facing the
-  /// body's heading about the vertical, pitched to the flight-path angle, wings level
+  /// body's heading about the vertical, pitched to the flight-path angle, wings level (the
+  /// body frame when the body points straight up or down)
   kHead,
 };
 
