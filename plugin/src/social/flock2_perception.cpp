@@ -53,6 +53,27 @@ Vec3 headForward(const Vec3& body_forward, const Vec3& motion) {
   return std::sqrt(1.0 - climb * climb) * heading / n + climb * kWorldUp;
 }
 
+// The orientation a bird's bearings are measured in (SocialParams::bearing_frame), from its body
+// orientation `body` (whose axes are `frame`), its unit direction of motion and, for kTrimmed,
+// its low-passed angle of attack `trim` [rad].
+Quat bearingOrientation(BearingFrame bearing_frame, const Quat& body, const BodyFrame& frame,
+                        const Vec3& motion, double trim) {
+  switch (bearing_frame) {
+    case BearingFrame::kBody:
+      return body;
+    case BearingFrame::kMotion:
+      return levelOrientationOr(motion, body);
+    case BearingFrame::kFlow:
+      return Quat(Quat::FromTwoVectors(frame.forward, motion) * body);
+    case BearingFrame::kTrimmed:
+      return Quat(Eigen::AngleAxisd(-trim, frame.side) * body);
+    case BearingFrame::kHead:
+      return levelOrientationOr(headForward(frame.forward, motion), body);
+  }
+  assert(false && "bearingOrientation: unknown bearing frame");
+  return body;
+}
+
 }  // namespace
 
 Flock2Perception::Flock2Perception(const SocialParams& params, const PeriodicBox& box,
@@ -213,15 +234,7 @@ void Flock2Perception::computeTerms(const SubstepView& view, std::span<TurnDeman
       a = std::isnan(a) ? alpha : a + trim_gain * wrapAngle(alpha - a);
       trim = a;
     }
-    // The frame the bearings are measured in (SocialParams::bearing_frame).
-    const Quat q = p.bearing_frame == BearingFrame::kMotion
-                       ? levelOrientationOr(motion, s.orientation[i])
-                   : p.bearing_frame == BearingFrame::kFlow
-                       ? Quat(Quat::FromTwoVectors(frame.forward, motion) * s.orientation[i])
-                   : trimmed ? Quat(Eigen::AngleAxisd(-trim, frame.side) * s.orientation[i])
-                   : p.bearing_frame == BearingFrame::kHead
-                       ? levelOrientationOr(headForward(frame.forward, motion), s.orientation[i])
-                       : s.orientation[i];
+    const Quat q = bearingOrientation(p.bearing_frame, s.orientation[i], frame, motion, trim);
     TurnDemand sum;
     auto add = [&sum](const TurnDemand& t) {
       sum.yaw += t.yaw;

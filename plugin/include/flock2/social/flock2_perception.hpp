@@ -44,8 +44,8 @@ class Flock2Perception final : public TurnDemandSource {
   void mapTerms(const SubstepView& view, std::span<TurnDemand> terms) override;
   /// Checkpoints: the integrating targets, the perception delay line (its sums and the slot
   /// written next), the last alignment bearings (lead or commit) and the trimmed frame's
-  /// low-passed angles of attack; what each substep
-  /// recomputes (boundary flags, the centroid) is not kept.
+  /// low-passed angles of attack; what each substep recomputes (boundary flags, the centroid)
+  /// is not kept.
   void saveState(StateWriter& out) const override;
   /// See saveState(); throws CheckpointError for another bird count or delay, or a checkpoint
   /// written with the alignment bearings kept (lead or commit) where they are not here, or the
