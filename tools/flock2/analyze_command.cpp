@@ -428,6 +428,8 @@ int runAnalyze(const AnalyzeOptions& o) {
     std::string turn_note = "no trajectory: no turn analysed", kymo_note = "no kymograph";
     bool have_turn = false, have_kymo = false;
     LineFit turn_fit;
+    const bool along_flight = o.kymograph_axis == "velocity";
+    const char* kymo_axis = along_flight ? "mean velocity" : "long axis";
     if (tracks.samples() >= 3) {
       const FlockClusters at0 =
           findClusters(sampleOf(tracks.position, tracks, 0), box, fp.link_distance);
@@ -437,6 +439,7 @@ int runAnalyze(const AnalyzeOptions& o) {
       for (int i : flock0) start0.push_back(at0.unwrapped[std::size_t(i)]);
       KymographParams kp;
       kp.bins = o.bins;
+      kp.axis = along_flight ? KymographAxis::kVelocity : KymographAxis::kLong;
       const Kymograph kymo =
           measureKymograph(subTracks(tracks, flock0, start0, 0, tracks.samples() - 1, box), kp);
       {
@@ -452,14 +455,22 @@ int runAnalyze(const AnalyzeOptions& o) {
       }
       const double kymograph_speed = std::abs(kymo.wave_speed);
       have_kymo = true;
-      char buf[512];
+      // Along the flight, the sign says which way a signal travels.
+      const auto direction = [&](double speed) -> const char* {
+        if (!along_flight || !std::isfinite(speed)) return "";
+        return speed > 0 ? ", forward (with the flight)" : ", backward (against the flight)";
+      };
+      char buf[768];
       std::snprintf(buf, sizeof buf,
                     "kymograph of the %zu birds of the flock at %.1f s, %d bins of %.2f m along "
-                    "its long axis, %.1f-%.1f s: best lag between neighbouring bins %.3f s, wave "
-                    "speed %s m/s (alignment %.2f; 1 = bins are shifted copies)",
-                    flock0.size(), tracks.time.front(), o.bins, kymo.bin_width, tracks.time.front(),
-                    tracks.time.back(), kymo.lag, number(std::abs(kymo.wave_speed)).c_str(),
-                    kymo.alignment);
+                    "its %s, %.1f-%.1f s: best lag between neighbouring bins %.3f s, wave "
+                    "speed %s m/s%s (alignment %.2f; 1 = bins are shifted copies); of the bins' "
+                    "mean bank angle: lag %.3f s, wave speed %s m/s%s (alignment %.2f)",
+                    flock0.size(), tracks.time.front(), o.bins, kymo.bin_width, kymo_axis,
+                    tracks.time.front(), tracks.time.back(), kymo.lag,
+                    number(std::abs(kymo.wave_speed)).c_str(), direction(kymo.wave_speed),
+                    kymo.alignment, kymo.bank_lag, number(std::abs(kymo.bank_wave_speed)).c_str(),
+                    direction(kymo.bank_wave_speed), kymo.bank_alignment);
       kymo_note = buf;
 
       // The turn window: given, or where the flock's mean velocity turns most.
@@ -607,8 +618,9 @@ int runAnalyze(const AnalyzeOptions& o) {
       gp << "reset\nset datafile separator ','\nset terminal pngcairo size 1100,800 font ',11'\n"
          << "set output '" << d
          << "/kymograph.png'\nset multiplot layout 2,1 title "
-            "'kymograph: birds binned along the flock''s long axis (bins follow the birds)'\n"
-         << "set xlabel 'time [s]'\nset ylabel 'position along the long axis [m]'\n"
+            "'kymograph: birds binned along the flock''s "
+         << kymo_axis << " (bins follow the birds)'\n"
+         << "set xlabel 'time [s]'\nset ylabel 'position along the " << kymo_axis << " [m]'\n"
          << "set autoscale xfix\nset autoscale yfix\nset palette rgbformulae 33,13,10\n"
          << "set cblabel 'mean |angular acceleration| [rad/s^2]'\nset logscale cb\n"
          << "plot '" << d

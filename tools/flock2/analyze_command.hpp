@@ -18,8 +18,10 @@ struct AnalyzeOptions {
   double turn_length = 3.0;  ///< --turn-length: length of the window searched for [s]
   double min_turn = 20.0;    ///< --min-turn: a turn of less than this is not judged [deg]
   int event_min = 50;        ///< --event-min: splits and merges count parts of this many birds
-  int bins = 20;             ///< --bins: kymograph bins along the long axis
-  bool quiet = false;        ///< no progress line
+  int bins = 20;             ///< --bins: kymograph bins along its axis
+  /// --kymograph-axis: "long" (the flock's long axis) or "velocity" (its mean velocity)
+  std::string kymograph_axis = "long";
+  bool quiet = false;  ///< no progress line
 };
 
 /// Reads the run, measures, writes the tables and figures. Exit code 0, 2 (bad input), 1.

@@ -251,8 +251,14 @@ int main(int argc, char** argv) {
                    "Splits and merges count parts of at least this many birds")
       ->check(flock2::cli::positiveNumber())
       ->capture_default_str();
-  analyze_cmd->add_option("--bins", analyze.bins, "Kymograph bins along the long axis")
+  analyze_cmd->add_option("--bins", analyze.bins, "Kymograph bins along its axis")
       ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  analyze_cmd
+      ->add_option("--kymograph-axis", analyze.kymograph_axis,
+                   "Bin the kymograph along the flock's long axis, or along its mean velocity "
+                   "(front to back: a wave against the flight has a negative speed)")
+      ->check(CLI::IsMember({"long", "velocity"}))
       ->capture_default_str();
   analyze_cmd->add_flag("--quiet", analyze.quiet, "No progress line");
 

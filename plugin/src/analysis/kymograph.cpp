@@ -30,13 +30,64 @@ std::vector<double> angularAcceleration(const FlockTracks& tracks) {
   return out;
 }
 
-// Series x at time t + lag, linear between samples of spacing `step` (NaN outside).
-double shifted(const std::vector<double>& x, std::size_t stride, std::size_t offset,
-               std::size_t samples, double at) {
-  if (at < 0 || at > double(samples - 1)) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t k = std::min(samples - 2, std::size_t(at));
-  const double f = at - double(k);
-  return (1 - f) * x[k * stride + offset] + f * x[(k + 1) * stride + offset];
+// The lag [s] maximising the mean over bin pairs (b, b+1) and samples of z_b(t) z_{b+1}(t + lag),
+// z a bin's series [t * bins + b] in standard units; bins under min_birds or constant are out.
+// Whole-sample lags, refined by a parabola through the best and its neighbours.
+struct BinLag {
+  double lag = 0, alignment = 0;
+};
+BinLag bestLag(const std::vector<double>& series, const std::vector<int>& birds, std::size_t T,
+               double step, const KymographParams& params) {
+  const std::size_t B = birds.size();
+  std::vector<double> z(T * B, 0.0);
+  std::vector<bool> usable(B, false);
+  for (std::size_t b = 0; b < B; ++b) {
+    if (birds[b] < params.min_birds) continue;
+    double mean = 0, var = 0;
+    for (std::size_t t = 0; t < T; ++t) mean += series[t * B + b];
+    mean /= double(T);
+    for (std::size_t t = 0; t < T; ++t) var += std::pow(series[t * B + b] - mean, 2);
+    const double sd = std::sqrt(var / double(T));
+    if (!(sd > 0)) continue;
+    usable[b] = true;
+    for (std::size_t t = 0; t < T; ++t) z[t * B + b] = (series[t * B + b] - mean) / sd;
+  }
+  // Whole-sample lags up to max_lag, and no further than leaves half the samples overlapping.
+  const long reach = std::min(long(std::ceil(params.max_lag / step)), long((T - 1) / 2));
+  const auto product = [&](long s) {
+    double sum = 0;
+    long terms = 0;
+    for (std::size_t b = 0; b + 1 < B; ++b) {
+      if (!usable[b] || !usable[b + 1]) continue;
+      for (std::size_t t = 0; t < T; ++t) {
+        const long later = long(t) + s;
+        if (later < 0 || later >= long(T)) continue;
+        sum += z[t * B + b] * z[std::size_t(later) * B + b + 1], ++terms;
+      }
+    }
+    return terms > 0 ? sum / double(terms) : -std::numeric_limits<double>::infinity();
+  };
+  BinLag out;
+  double best = -std::numeric_limits<double>::infinity();
+  long at = 0;
+  for (long s = -reach; s <= reach; ++s) {
+    const double p = product(s);
+    if (p > best) best = p, at = s;
+  }
+  // Between samples: the vertex of the parabola through the best lag and its two neighbours.
+  double shift = 0;
+  if (std::isfinite(best) && at > -reach && at < reach) {
+    const double a = product(at - 1), c = product(at + 1), curvature = a - 2 * best + c;
+    if (curvature < 0) shift = 0.5 * (a - c) / curvature, best -= 0.25 * (a - c) * shift;
+  }
+  out.lag = (double(at) + shift) * step;
+  out.alignment = std::isfinite(best) ? best : 0.0;
+  return out;
+}
+
+// bin_width / lag [m/s]; infinite for lag 0.
+double waveSpeed(double bin_width, double lag) {
+  return lag != 0 ? bin_width / lag : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -49,10 +100,15 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
   if (n == 0) return k;
   const std::size_t B = std::size_t(params.bins);
 
-  // Bins along the long axis of the flock at the first sample.
+  // Bins along the axis of the flock at the first sample.
   const std::span<const Vec3> first(tracks.position.data(), n);
   const FlockShape shape = measureShape(first, Vec3::UnitX());
   k.axis = shape.axis[2];
+  if (params.axis == KymographAxis::kVelocity) {
+    Vec3 mean = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) mean += tracks.velocity[tracks.at(0, i)];
+    if (mean.norm() > 0) k.axis = mean.normalized();
+  }
   std::vector<double> along(n);
   for (std::size_t i = 0; i < n; ++i) along[i] = (first[i] - shape.centroid).dot(k.axis);
   const auto [lo, hi] = std::minmax_element(along.begin(), along.end());
@@ -84,40 +140,16 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
     }
   }
 
-  // Standard units per usable bin, then the lag that best aligns neighbouring bins.
-  std::vector<double> z(T * B, 0.0);
-  std::vector<bool> usable(B, false);
-  for (std::size_t b = 0; b < B; ++b) {
-    if (k.birds[b] < params.min_birds) continue;
-    double mean = 0, var = 0;
-    for (std::size_t t = 0; t < T; ++t) mean += k.activity[t * B + b];
-    mean /= double(T);
-    for (std::size_t t = 0; t < T; ++t) var += std::pow(k.activity[t * B + b] - mean, 2);
-    const double sd = std::sqrt(var / double(T));
-    if (!(sd > 0)) continue;
-    usable[b] = true;
-    for (std::size_t t = 0; t < T; ++t) z[t * B + b] = (k.activity[t * B + b] - mean) / sd;
-  }
+  // The lag that best aligns neighbouring bins, for the activity and for the bank angle.
   const double step = (tracks.time.back() - tracks.time.front()) / double(T - 1);
-  // Lags up to max_lag, and no further than leaves half the samples overlapping.
-  const long reach = std::min(long(std::ceil(params.max_lag / step * 10)), long(5 * (T - 1)));
-  double best = -std::numeric_limits<double>::infinity();
-  for (long s = -reach; s <= reach; ++s) {
-    const double lag = double(s) / 10.0;  // in samples
-    double sum = 0;
-    long terms = 0;
-    for (std::size_t b = 0; b + 1 < B; ++b) {
-      if (!usable[b] || !usable[b + 1]) continue;
-      for (std::size_t t = 0; t < T; ++t) {
-        const double later = shifted(z, B, b + 1, T, double(t) + lag);
-        if (std::isnan(later)) continue;
-        sum += z[t * B + b] * later, ++terms;
-      }
-    }
-    if (terms > 0 && sum / double(terms) > best) best = sum / double(terms), k.lag = lag * step;
+  const BinLag activity = bestLag(k.activity, k.birds, T, step, params);
+  k.lag = activity.lag, k.alignment = activity.alignment;
+  k.wave_speed = waveSpeed(k.bin_width, k.lag);
+  if (attitude) {
+    const BinLag bank = bestLag(k.bank, k.birds, T, step, params);
+    k.bank_lag = bank.lag, k.bank_alignment = bank.alignment;
+    k.bank_wave_speed = waveSpeed(k.bin_width, k.bank_lag);
   }
-  k.alignment = std::isfinite(best) ? best : 0.0;
-  k.wave_speed = k.lag != 0 ? k.bin_width / k.lag : std::numeric_limits<double>::infinity();
   return k;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Orientation waves as a picture and a number: birds' turning binned along the flock's long
-// axis against time, and the speed at which activity moves from bin to bin.
+// axis (or its direction of flight) against time, and the speed at which activity moves from
+// bin to bin.
 
 #include <string>
 #include <vector>
@@ -9,19 +10,29 @@
 
 namespace flock2 {
 
+/// The axis a kymograph bins the birds along.
+enum class KymographAxis {
+  kLong,      ///< the flock's long axis I3 at the first sample
+  kVelocity,  ///< the flock's mean velocity at the first sample: front to back, where a wave
+              ///< that crosses the flock against the flight (paper, Fig. 9) travels
+};
+
 /// Settings of measureKymograph() (ours).
 struct KymographParams {
-  int bins = 20;      ///< bins along the long axis
+  KymographAxis axis = KymographAxis::kLong;
+  int bins = 20;      ///< bins along the axis
   int min_birds = 3;  ///< a bin with fewer birds is left out of the wave speed
   /// Lags searched for the wave speed: -max_lag .. max_lag [s], at most half the tracks' span.
   double max_lag = 2.0;
 };
 
-/// A kymograph of one flock. Birds are binned once, by their position along the long axis I3
-/// of the flock at the first sample (relative to its centroid): a bin follows the same birds,
-/// so what moves across bins is information passed between birds, not birds moving.
+/// A kymograph of one flock. Birds are binned once, by their position along the axis at the
+/// first sample (relative to its centroid): a bin follows the same birds, so what moves across
+/// bins is information passed between birds, not birds moving.
 struct Kymograph {
-  Vec3 axis = Vec3::UnitX();     ///< the long axis at the first sample (unit)
+  /// The axis at the first sample (unit): the long axis I3, or the mean velocity's direction
+  /// (the long axis if the birds' mean velocity is zero).
+  Vec3 axis = Vec3::UnitX();
   double bin_width = 0;          ///< [m]
   std::vector<double> position;  ///< bin centres along the axis from the centroid [m]
   std::vector<int> birds;        ///< birds per bin
@@ -34,12 +45,19 @@ struct Kymograph {
   /// Mean bank angle of each bin [deg], positive right wing down (empty without attitude).
   std::vector<double> bank;
   /// The lag [s] that best aligns neighbouring bins: it maximises the mean over bin pairs
-  /// (b, b+1) and samples t of z_b(t) z_{b+1}(t + lag), z the bin's activity in standard units,
-  /// searched in steps of a tenth of a sample (linear interpolation between samples).
+  /// (b, b+1) and samples t of z_b(t) z_{b+1}(t + lag), z the bin's activity in standard units:
+  /// the best whole-sample lag, refined between samples by the vertex of the parabola through
+  /// it and its two neighbours.
   double lag = 0;
   /// bin_width / lag [m/s]: positive when activity travels toward +axis; infinite for lag 0.
   double wave_speed = 0;
   double alignment = 0;  ///< that mean product at the best lag (1: perfect copies)
+  /// The same for the bins' mean bank angle (0 without attitude): the signal of a wave that
+  /// shows as bands of birds banked alike (Hemelrijk et al. 2015), which the activity's
+  /// flock-wide swings can hide.
+  double bank_lag = 0;
+  double bank_wave_speed = 0;  ///< bin_width / bank_lag [m/s]; infinite for lag 0
+  double bank_alignment = 0;   ///< the mean product at bank_lag
 };
 
 /// Kymograph of every bird of `tracks` (at least 3 samples).
