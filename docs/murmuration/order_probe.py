@@ -12,20 +12,23 @@ between T0 and T1 a multiple of EVERY seconds from T0, prints
 - turn: how fast the mean heading turns between snapshots [deg/s];
 - border, inner: the mean angle [deg] of a bird's heading to the mean heading, for birds with
   fewer (border) or at least (inner) the median count of birds within R = 10 m;
-- ell2: <r^2>/6 [m^2] over each bird's 7 nearest birds inside its 290-degree field of view (the
-  neighbour search of the default scenes), the length^2 in the continuum limit of the alignment
-  term: the mean of psi_j - psi_i over those neighbours is ell2 times the Laplacian of psi;
+- ell2: <r^2>/6 [m^2] over each bird's 7 nearest birds inside a cone of FOV degrees (290, the
+  default scenes') about its velocity (the perception looks about the body's forward axis and
+  within R = 10 m, which this probe does not; a bird with fewer than 7 such among its 40 nearest
+  is left out): the length^2 of the alignment term's Laplacian in the continuum limit, were the
+  neighbours isotropic (the blind cone makes them not, hence the next column);
 - fwd: the mean over birds of the forward component [m] of the mean offset to those 7
-  neighbours (the rear blind cone makes it positive), the length in the limit's advection term.
+  neighbours (the rear blind cone makes it positive), the length of the limit's gradient
+  (advection) term: the mean of psi_j - psi_i is about fwd . grad psi + ell2 Laplacian psi.
 
-Usage: order_probe.py RUN [T0 T1 EVERY]   (defaults 20 60 2 s; needs numpy and scipy)
+Usage: order_probe.py RUN [T0 T1 EVERY [FOV]]   (defaults 20 60 2 s, 290 degrees; numpy, scipy)
 """
 import sys
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-BOX, K_VIEW, RADIUS, FOV_DEG = 200.0, 7, 10.0, 290.0
+BOX, K_VIEW, RADIUS, FOV_DEG = 200.0, 7, 10.0, 290.0  # m, birds, m, degrees
 
 
 def snapshots(path, wanted):
@@ -59,13 +62,16 @@ def wrapped(d):
 
 def main():
     run = sys.argv[1]
+    if len(sys.argv) not in (2, 5, 6):
+        sys.exit(__doc__)
     t0, t1, every = (float(a) for a in sys.argv[2:5]) if len(sys.argv) > 4 else (20.0, 60.0, 2.0)
+    fov = float(sys.argv[5]) if len(sys.argv) > 5 else FOV_DEG
 
     def wanted(t):
         k = (t - t0) / every
         return t0 - 1e-9 <= t <= t1 + 1e-9 and abs(k - round(k)) < 1e-6
 
-    cos_view = np.cos(np.radians(FOV_DEG / 2))
+    cos_view = np.cos(np.radians(fov / 2))
     print("    t  P_all    P7   P50  P500  turn  border  inner   ell2    fwd")
     previous = None
     for t, x, v in snapshots(run + '/trajectory.csv', wanted):

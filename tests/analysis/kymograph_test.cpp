@@ -31,14 +31,16 @@ TEST(Kymograph, APlantedTurnMovesAlongTheLongAxisAtItsSpeed) {
 }
 
 TEST(Kymograph, AlongTheFlightItSeesATurnCrossTheFlockThatTheLongAxisDoesNot) {
-  // A flock 60 m deep along its flight (+x) and 120 m wide (z, its long axis); a plane turn
-  // enters at the back (the source 100 km behind) and travels forward at 20 m/s; bins of 3 m,
-  // five samples of lag apart.
+  // A flock 60 m deep along its flight (+x, x from 0 to 60 m) and 120 m wide (z, its long
+  // axis); a plane turn enters at the back at 1 s (the source 100 km behind) and travels forward
+  // at 20 m/s, leaving the front at 4.5 s. Bins of 3 m are 0.15 s apart: 7.5 samples of 0.02 s,
+  // so a whole-sample lag alone would give 21.4 or 18.75 m/s; the parabola's vertex is judged
+  // within 1 m/s (a peak that is not a parabola leaves it a few per cent off).
   const std::vector<Vec3> lattice = test::cubicLattice(61, 3, 121, 1.0, Vec3(0, 50, 0));
   const double source_x = -1.0e5, speed = 20.0;
-  const FlockTracks tracks =
-      test::plantedTurn(lattice, Vec3(source_x, 51, 0), speed, 1.0 + (source_x + 30.0) / speed, 0.5,
-                        4.0, 0.02, /*banked=*/true);
+  const FlockTracks tracks = test::plantedTurn(lattice, Vec3(source_x, 51, 60), speed,
+                                               1.0 + source_x / speed, 0.5, 6.0, 0.02,
+                                               /*banked=*/true);
   KymographParams along_flight;
   along_flight.axis = KymographAxis::kVelocity;
   const Kymograph flight = measureKymograph(tracks, along_flight);
@@ -46,18 +48,17 @@ TEST(Kymograph, AlongTheFlightItSeesATurnCrossTheFlockThatTheLongAxisDoesNot) {
   EXPECT_NEAR(flight.bin_width, 3.0, 1e-9);
   std::printf("[measured] planted 20 m/s along the flight: wave speed %.2f m/s, alignment %.3f\n",
               flight.wave_speed, flight.alignment);
-  EXPECT_NEAR(flight.wave_speed, speed, 2.0);  // positive: forward, with the flight
-  // The bank angle carries the same wave; judged within 20 %: its bins align less well than
-  // the acceleration's (alignment 0.95 against 0.98), and its lag comes out 10-15 % short.
+  EXPECT_NEAR(flight.wave_speed, speed, 1.0);  // positive: forward, with the flight
+  // The bank angle carries the same wave.
   std::printf("[measured] its bank: wave speed %.2f m/s, alignment %.3f\n", flight.bank_wave_speed,
               flight.bank_alignment);
-  EXPECT_NEAR(flight.bank_wave_speed, speed, 0.2 * speed);
+  EXPECT_NEAR(flight.bank_wave_speed, speed, 1.0);
 
   const Kymograph across = measureKymograph(tracks);
   EXPECT_NEAR(std::abs(across.axis.z()), 1.0, 1e-9);
-  // Every bin along z turns at once, but for the source's 0.02 s of curvature: no travel.
-  EXPECT_LE(std::abs(across.lag), 0.02);
-  EXPECT_GT(std::abs(across.wave_speed), 10 * speed);
+  // Every bin along z turns within 0.004 s of the others (the source's curvature): no travel.
+  EXPECT_LE(std::abs(across.lag), 0.002);
+  EXPECT_GT(std::abs(across.wave_speed), 2000.0);
 }
 
 TEST(Kymograph, ASimultaneousTurnHasNoTravel) {

@@ -460,17 +460,23 @@ int runAnalyze(const AnalyzeOptions& o) {
         if (!along_flight || !std::isfinite(speed)) return "";
         return speed > 0 ? ", forward (with the flight)" : ", backward (against the flight)";
       };
+      char bank_part[256] = "; no attitude in the tracks, no bank angle";
+      if (!kymo.bank.empty()) {
+        std::snprintf(bank_part, sizeof bank_part,
+                      "; of the bins' mean bank angle: lag %.3f s, wave speed %s m/s%s "
+                      "(alignment %.2f)",
+                      kymo.bank_lag, number(std::abs(kymo.bank_wave_speed)).c_str(),
+                      direction(kymo.bank_wave_speed), kymo.bank_alignment);
+      }
       char buf[768];
       std::snprintf(buf, sizeof buf,
                     "kymograph of the %zu birds of the flock at %.1f s, %d bins of %.2f m along "
                     "its %s, %.1f-%.1f s: best lag between neighbouring bins %.3f s, wave "
-                    "speed %s m/s%s (alignment %.2f; 1 = bins are shifted copies); of the bins' "
-                    "mean bank angle: lag %.3f s, wave speed %s m/s%s (alignment %.2f)",
+                    "speed %s m/s%s (alignment %.2f; 1 = bins are shifted copies)%s",
                     flock0.size(), tracks.time.front(), o.bins, kymo.bin_width, kymo_axis,
                     tracks.time.front(), tracks.time.back(), kymo.lag,
                     number(std::abs(kymo.wave_speed)).c_str(), direction(kymo.wave_speed),
-                    kymo.alignment, kymo.bank_lag, number(std::abs(kymo.bank_wave_speed)).c_str(),
-                    direction(kymo.bank_wave_speed), kymo.bank_alignment);
+                    kymo.alignment, bank_part);
       kymo_note = buf;
 
       // The turn window: given, or where the flock's mean velocity turns most.

@@ -257,7 +257,8 @@ int main(int argc, char** argv) {
   analyze_cmd
       ->add_option("--kymograph-axis", analyze.kymograph_axis,
                    "Bin the kymograph along the flock's long axis, or along its mean velocity "
-                   "(front to back: a wave against the flight has a negative speed)")
+                   "(+axis the direction of flight: a wave against the flight has a negative "
+                   "speed)")
       ->check(CLI::IsMember({"long", "velocity"}))
       ->capture_default_str();
   analyze_cmd->add_flag("--quiet", analyze.quiet, "No progress line");

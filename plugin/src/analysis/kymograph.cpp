@@ -53,7 +53,9 @@ BinLag bestLag(const std::vector<double>& series, const std::vector<int>& birds,
     for (std::size_t t = 0; t < T; ++t) z[t * B + b] = (series[t * B + b] - mean) / sd;
   }
   // Whole-sample lags up to max_lag, and no further than leaves half the samples overlapping.
-  const long reach = std::min(long(std::ceil(params.max_lag / step)), long((T - 1) / 2));
+  assert(step > 0);
+  const long reach =
+      std::max(0L, std::min(long(std::floor(params.max_lag / step)), long((T - 1) / 2)));
   const auto product = [&](long s) {
     double sum = 0;
     long terms = 0;

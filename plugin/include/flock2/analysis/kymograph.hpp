@@ -13,14 +13,15 @@ namespace flock2 {
 /// The axis a kymograph bins the birds along.
 enum class KymographAxis {
   kLong,      ///< the flock's long axis I3 at the first sample
-  kVelocity,  ///< the flock's mean velocity at the first sample: front to back, where a wave
-              ///< that crosses the flock against the flight (paper, Fig. 9) travels
+  kVelocity,  ///< the flock's mean velocity at the first sample (+axis: the direction of
+              ///< flight): a wave that crosses the flock against the flight (paper, Fig. 9)
+              ///< has a negative speed
 };
 
 /// Settings of measureKymograph() (ours).
 struct KymographParams {
-  KymographAxis axis = KymographAxis::kLong;
-  int bins = 20;      ///< bins along the axis
+  KymographAxis axis = KymographAxis::kLong;  ///< what the birds are binned along
+  int bins = 20;                              ///< bins along the axis
   int min_birds = 3;  ///< a bin with fewer birds is left out of the wave speed
   /// Lags searched for the wave speed: -max_lag .. max_lag [s], at most half the tracks' span.
   double max_lag = 2.0;
@@ -51,7 +52,9 @@ struct Kymograph {
   double lag = 0;
   /// bin_width / lag [m/s]: positive when activity travels toward +axis; infinite for lag 0.
   double wave_speed = 0;
-  double alignment = 0;  ///< that mean product at the best lag (1: perfect copies)
+  /// That mean product at the best lag, the parabola's vertex value (about 1 for bins that are
+  /// shifted copies; it can pass 1 slightly, the series being standardised over all samples).
+  double alignment = 0;
   /// The same for the bins' mean bank angle (0 without attitude): the signal of a wave that
   /// shows as bands of birds banked alike (Hemelrijk et al. 2015), which the activity's
   /// flock-wide swings can hide.
