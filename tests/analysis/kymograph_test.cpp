@@ -53,6 +53,15 @@ TEST(Kymograph, AlongTheFlightItSeesATurnCrossTheFlockThatTheLongAxisDoesNot) {
   std::printf("[measured] its bank: wave speed %.2f m/s, alignment %.3f\n", flight.bank_wave_speed,
               flight.bank_alignment);
   EXPECT_NEAR(flight.bank_wave_speed, speed, 1.0);
+  // Bins n apart lag n times as much, every pair a copy: the fit over all ten separations.
+  ASSERT_EQ(flight.bank_reach_lag.size(), 10u);
+  for (std::size_t n = 1; n <= 10; ++n) {
+    EXPECT_NEAR(flight.bank_reach_lag[n - 1], double(n) * 3.0 / speed, 0.01) << n << " bins";
+    EXPECT_GT(flight.bank_reach_alignment[n - 1], 0.9) << n << " bins";
+  }
+  std::printf("[measured] its bank over 1-10 bins: %.2f m/s\n", flight.bank_reach_speed);
+  EXPECT_NEAR(flight.bank_reach_speed, speed, 0.3);
+  EXPECT_NEAR(flight.bank_reach_distance, 30.0, 1e-9);
 
   const Kymograph across = measureKymograph(tracks);
   EXPECT_NEAR(std::abs(across.axis.z()), 1.0, 1e-9);
@@ -68,6 +77,8 @@ TEST(Kymograph, ASimultaneousTurnHasNoTravel) {
   const Kymograph k = measureKymograph(tracks);
   EXPECT_NEAR(k.lag, 0.0, 0.001);  // under a fiftieth of the 0.05 s sampling
   EXPECT_GT(std::abs(k.wave_speed), 1000.0);
+  // Without attitude in the bank (the birds only yaw: a constant 0), no bank bands.
+  EXPECT_TRUE(std::isnan(k.bank_reach_speed));
 }
 
 }  // namespace

@@ -460,15 +460,26 @@ int runAnalyze(const AnalyzeOptions& o) {
         if (!along_flight || !std::isfinite(speed)) return "";
         return speed > 0 ? ", forward (with the flight)" : ", backward (against the flight)";
       };
-      char bank_part[256] = "; no attitude in the tracks, no bank angle";
+      char bank_part[512] = "; no attitude in the tracks, no bank angle";
       if (!kymo.bank.empty()) {
+        const std::size_t far = kymo.bank_reach_alignment.size();
         std::snprintf(bank_part, sizeof bank_part,
                       "; of the bins' mean bank angle: lag %.3f s, wave speed %s m/s%s "
-                      "(alignment %.2f)",
+                      "(alignment %.2f); over bins 1-%zu apart (kymograph_reach.csv) %s m/s%s, "
+                      "fitted out to %.1f m (pairs aligned >= 0.5), the alignment %.2f at %.1f m",
                       kymo.bank_lag, number(std::abs(kymo.bank_wave_speed)).c_str(),
-                      direction(kymo.bank_wave_speed), kymo.bank_alignment);
+                      direction(kymo.bank_wave_speed), kymo.bank_alignment, far,
+                      number(std::abs(kymo.bank_reach_speed)).c_str(),
+                      direction(kymo.bank_reach_speed), kymo.bank_reach_distance,
+                      far ? kymo.bank_reach_alignment.back() : kNaN, double(far) * kymo.bin_width);
+        CsvWriter rcsv(out / "kymograph_reach.csv",
+                       {"bins_apart", "separation_m", "bank_lag_s", "bank_alignment"});
+        for (std::size_t a = 0; a < far; ++a) {
+          rcsv.row({double(a + 1), double(a + 1) * kymo.bin_width, kymo.bank_reach_lag[a],
+                    kymo.bank_reach_alignment[a]});
+        }
       }
-      char buf[768];
+      char buf[1024];
       std::snprintf(buf, sizeof buf,
                     "kymograph of the %zu birds of the flock at %.1f s, %d bins of %.2f m along "
                     "its %s, %.1f-%.1f s: best lag between neighbouring bins %.3f s, wave "
@@ -657,7 +668,7 @@ int runAnalyze(const AnalyzeOptions& o) {
         "correlation.csv, correlation_lengths.csv, cluster_events.csv, r1_histogram.csv%s%s, PNG "
         "figures}\n",
         chosen.size(), tracks.birds, per_snapshot, d.c_str(), have_turn ? ", propagation.csv" : "",
-        have_kymo ? ", kymograph.csv" : "");
+        have_kymo ? ", kymograph.csv, kymograph_reach.csv" : "");
     std::ifstream table(out / "field.md");
     std::printf("%s", std::string(std::istreambuf_iterator<char>(table), {}).c_str());
   } catch (const InputError& e) {

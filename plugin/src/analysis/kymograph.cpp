@@ -30,17 +30,16 @@ std::vector<double> angularAcceleration(const FlockTracks& tracks) {
   return out;
 }
 
-// The lag [s] maximising the mean over bin pairs (b, b+1) and samples of z_b(t) z_{b+1}(t + lag),
-// z a bin's series [t * bins + b] in standard units; bins under min_birds or constant are out.
-// Whole-sample lags, refined by a parabola through the best and its neighbours.
-struct BinLag {
-  double lag = 0, alignment = 0;
+// A kymograph series [t * bins + b] in standard units per bin; bins under min_birds, or
+// constant, are not usable (and stay 0).
+struct Standardised {
+  std::vector<double> z;
+  std::vector<bool> usable;
 };
-BinLag bestLag(const std::vector<double>& series, const std::vector<int>& birds, std::size_t T,
-               double step, const KymographParams& params) {
+Standardised standardised(const std::vector<double>& series, const std::vector<int>& birds,
+                          std::size_t T, const KymographParams& params) {
   const std::size_t B = birds.size();
-  std::vector<double> z(T * B, 0.0);
-  std::vector<bool> usable(B, false);
+  Standardised out{std::vector<double>(T * B, 0.0), std::vector<bool>(B, false)};
   for (std::size_t b = 0; b < B; ++b) {
     if (birds[b] < params.min_birds) continue;
     double mean = 0, var = 0;
@@ -49,22 +48,33 @@ BinLag bestLag(const std::vector<double>& series, const std::vector<int>& birds,
     for (std::size_t t = 0; t < T; ++t) var += std::pow(series[t * B + b] - mean, 2);
     const double sd = std::sqrt(var / double(T));
     if (!(sd > 0)) continue;
-    usable[b] = true;
-    for (std::size_t t = 0; t < T; ++t) z[t * B + b] = (series[t * B + b] - mean) / sd;
+    out.usable[b] = true;
+    for (std::size_t t = 0; t < T; ++t) out.z[t * B + b] = (series[t * B + b] - mean) / sd;
   }
-  // Whole-sample lags up to max_lag, and no further than leaves half the samples overlapping.
-  assert(step > 0);
+  return out;
+}
+
+// The lag [s] maximising the mean over bin pairs (b, b + apart) and samples of
+// z_b(t) z_{b+apart}(t + lag): the best whole-sample lag within max_lag (and leaving half the
+// samples overlapping), refined by the vertex of the parabola through it and its neighbours.
+struct BinLag {
+  double lag = 0, alignment = 0;
+};
+BinLag bestLag(const Standardised& s, std::size_t T, double step, std::size_t apart,
+               const KymographParams& params) {
+  const std::size_t B = s.usable.size();
+  assert(step > 0 && apart >= 1);
   const long reach =
       std::max(0L, std::min(long(std::floor(params.max_lag / step)), long((T - 1) / 2)));
-  const auto product = [&](long s) {
+  const auto product = [&](long lag) {
     double sum = 0;
     long terms = 0;
-    for (std::size_t b = 0; b + 1 < B; ++b) {
-      if (!usable[b] || !usable[b + 1]) continue;
+    for (std::size_t b = 0; b + apart < B; ++b) {
+      if (!s.usable[b] || !s.usable[b + apart]) continue;
       for (std::size_t t = 0; t < T; ++t) {
-        const long later = long(t) + s;
+        const long later = long(t) + lag;
         if (later < 0 || later >= long(T)) continue;
-        sum += z[t * B + b] * z[std::size_t(later) * B + b + 1], ++terms;
+        sum += s.z[t * B + b] * s.z[std::size_t(later) * B + b + apart], ++terms;
       }
     }
     return terms > 0 ? sum / double(terms) : -std::numeric_limits<double>::infinity();
@@ -72,11 +82,10 @@ BinLag bestLag(const std::vector<double>& series, const std::vector<int>& birds,
   BinLag out;
   double best = -std::numeric_limits<double>::infinity();
   long at = 0;
-  for (long s = -reach; s <= reach; ++s) {
-    const double p = product(s);
-    if (p > best) best = p, at = s;
+  for (long lag = -reach; lag <= reach; ++lag) {
+    const double p = product(lag);
+    if (p > best) best = p, at = lag;
   }
-  // Between samples: the vertex of the parabola through the best lag and its two neighbours.
   double shift = 0;
   if (std::isfinite(best) && at > -reach && at < reach) {
     const double a = product(at - 1), c = product(at + 1), curvature = a - 2 * best + c;
@@ -144,13 +153,27 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
 
   // The lag that best aligns neighbouring bins, for the activity and for the bank angle.
   const double step = (tracks.time.back() - tracks.time.front()) / double(T - 1);
-  const BinLag activity = bestLag(k.activity, k.birds, T, step, params);
+  const BinLag activity = bestLag(standardised(k.activity, k.birds, T, params), T, step, 1, params);
   k.lag = activity.lag, k.alignment = activity.alignment;
   k.wave_speed = waveSpeed(k.bin_width, k.lag);
   if (attitude) {
-    const BinLag bank = bestLag(k.bank, k.birds, T, step, params);
-    k.bank_lag = bank.lag, k.bank_alignment = bank.alignment;
+    const Standardised bank = standardised(k.bank, k.birds, T, params);
+    const BinLag next = bestLag(bank, T, step, 1, params);
+    k.bank_lag = next.lag, k.bank_alignment = next.alignment;
     k.bank_wave_speed = waveSpeed(k.bin_width, k.bank_lag);
+    // How far the bank bands travel: bins 1 .. B/2 apart, and the speed through the origin of
+    // separation against lag over those still aligned.
+    double dl = 0, ll = 0;
+    for (std::size_t apart = 1; apart <= B / 2; ++apart) {
+      const BinLag r = bestLag(bank, T, step, apart, params);
+      const double separation = double(apart) * k.bin_width;
+      k.bank_reach_lag.push_back(r.lag), k.bank_reach_alignment.push_back(r.alignment);
+      if (r.alignment >= params.reach_alignment) {
+        dl += separation * r.lag, ll += r.lag * r.lag;
+        k.bank_reach_distance = separation;
+      }
+    }
+    k.bank_reach_speed = ll > 0 ? dl / ll : std::numeric_limits<double>::quiet_NaN();
   }
   return k;
 }

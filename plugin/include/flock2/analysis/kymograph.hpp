@@ -3,6 +3,7 @@
 // axis (or its direction of flight) against time, and the speed at which activity moves from
 // bin to bin.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct KymographParams {
   int min_birds = 3;  ///< a bin with fewer birds is left out of the wave speed
   /// Lags searched for the wave speed: -max_lag .. max_lag [s], at most half the tracks' span.
   double max_lag = 2.0;
+  /// The bank bands' speed over separations is fitted over the bin pairs whose alignment at
+  /// their best lag is at least this (ours).
+  double reach_alignment = 0.5;
 };
 
 /// A kymograph of one flock. Birds are binned once, by their position along the axis at the
@@ -61,6 +65,14 @@ struct Kymograph {
   double bank_lag = 0;
   double bank_wave_speed = 0;  ///< bin_width / bank_lag [m/s]; infinite for lag 0
   double bank_alignment = 0;   ///< the mean product at bank_lag
+  /// How far the bank bands travel: for bins n = 1 .. bins/2 apart (entry n - 1), the best lag
+  /// [s] and the alignment at it of the bank angle, found as bank_lag is for n = 1.
+  std::vector<double> bank_reach_lag, bank_reach_alignment;
+  /// separation = speed x lag fitted through the origin (least squares) over the separations
+  /// aligned at least reach_alignment [m/s]: the bands' speed across the flock, negative toward
+  /// -axis; NaN if no separation is that aligned (or without attitude).
+  double bank_reach_speed = std::numeric_limits<double>::quiet_NaN();
+  double bank_reach_distance = 0;  ///< the largest separation in that fit [m]
 };
 
 /// Kymograph of every bird of `tracks` (at least 3 samples).
