@@ -77,8 +77,10 @@ TEST(Kymograph, ASimultaneousTurnHasNoTravel) {
   const Kymograph k = measureKymograph(tracks);
   EXPECT_NEAR(k.lag, 0.0, 0.001);  // under a fiftieth of the 0.05 s sampling
   EXPECT_GT(std::abs(k.wave_speed), 1000.0);
-  // Without attitude in the bank (the birds only yaw: a constant 0), no bank bands.
+  // A bank that never changes (the birds only yaw) leaves no usable bin: no bank bands.
   EXPECT_TRUE(std::isnan(k.bank_reach_speed));
+  EXPECT_EQ(k.bank_reach_distance, 0.0);
+  for (double a : k.bank_reach_alignment) EXPECT_TRUE(std::isnan(a));
 }
 
 }  // namespace

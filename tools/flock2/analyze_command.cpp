@@ -426,7 +426,7 @@ int runAnalyze(const AnalyzeOptions& o) {
 
     // Turn propagation and the kymograph need a time series.
     std::string turn_note = "no trajectory: no turn analysed", kymo_note = "no kymograph";
-    bool have_turn = false, have_kymo = false;
+    bool have_turn = false, have_kymo = false, have_reach = false;
     LineFit turn_fit;
     const bool along_flight = o.kymograph_axis == "velocity";
     const char* kymo_axis = along_flight ? "mean velocity" : "long axis";
@@ -466,12 +466,15 @@ int runAnalyze(const AnalyzeOptions& o) {
         std::snprintf(bank_part, sizeof bank_part,
                       "; of the bins' mean bank angle: lag %.3f s, wave speed %s m/s%s "
                       "(alignment %.2f); over bins 1-%zu apart (kymograph_reach.csv) %s m/s%s, "
-                      "fitted out to %.1f m (pairs aligned >= 0.5), the alignment %.2f at %.1f m",
+                      "fitted out to %.1f m (aligned >= %.2f without a break), the alignment "
+                      "%.2f at %.1f m",
                       kymo.bank_lag, number(std::abs(kymo.bank_wave_speed)).c_str(),
                       direction(kymo.bank_wave_speed), kymo.bank_alignment, far,
                       number(std::abs(kymo.bank_reach_speed)).c_str(),
                       direction(kymo.bank_reach_speed), kymo.bank_reach_distance,
-                      far ? kymo.bank_reach_alignment.back() : kNaN, double(far) * kymo.bin_width);
+                      kp.reach_alignment, far ? kymo.bank_reach_alignment.back() : kNaN,
+                      double(far) * kymo.bin_width);
+        have_reach = true;
         CsvWriter rcsv(out / "kymograph_reach.csv",
                        {"bins_apart", "separation_m", "bank_lag_s", "bank_alignment"});
         for (std::size_t a = 0; a < far; ++a) {
@@ -668,7 +671,9 @@ int runAnalyze(const AnalyzeOptions& o) {
         "correlation.csv, correlation_lengths.csv, cluster_events.csv, r1_histogram.csv%s%s, PNG "
         "figures}\n",
         chosen.size(), tracks.birds, per_snapshot, d.c_str(), have_turn ? ", propagation.csv" : "",
-        have_kymo ? ", kymograph.csv, kymograph_reach.csv" : "");
+        !have_kymo   ? ""
+        : have_reach ? ", kymograph.csv, kymograph_reach.csv"
+                     : ", kymograph.csv");
     std::ifstream table(out / "field.md");
     std::printf("%s", std::string(std::istreambuf_iterator<char>(table), {}).c_str());
   } catch (const InputError& e) {

@@ -39,11 +39,21 @@ constexpr const char* kRunFiles[] = {"scene.toml",
                                      "checkpoint.bin.partial"};
 
 // What `flock2 analyze` writes into RUN/analysis (analyze_command.cpp).
-constexpr const char* kAnalysisFiles[] = {
-    "field.md",           "observables.csv",  "correlation.csv", "correlation_lengths.csv",
-    "cluster_events.csv", "r1_histogram.csv", "propagation.csv", "kymograph.csv",
-    "analysis.gp",        "correlation.png",  "xi_vs_L.png",     "r1_histogram.png",
-    "kymograph.png",      "propagation.png"};
+constexpr const char* kAnalysisFiles[] = {"field.md",
+                                          "observables.csv",
+                                          "correlation.csv",
+                                          "correlation_lengths.csv",
+                                          "cluster_events.csv",
+                                          "r1_histogram.csv",
+                                          "propagation.csv",
+                                          "kymograph.csv",
+                                          "kymograph_reach.csv",
+                                          "analysis.gp",
+                                          "correlation.png",
+                                          "xi_vs_L.png",
+                                          "r1_histogram.png",
+                                          "kymograph.png",
+                                          "propagation.png"};
 
 int removeIfThere(const fs::path& p) {
   std::error_code ec;

@@ -59,6 +59,8 @@ Standardised standardised(const std::vector<double>& series, const std::vector<i
 // samples overlapping), refined by the vertex of the parabola through it and its neighbours.
 struct BinLag {
   double lag = 0, alignment = 0;
+  bool found = false;     ///< some pair of usable bins overlapped
+  bool at_limit = false;  ///< the best lag is the search's limit: the peak may lie beyond it
 };
 BinLag bestLag(const Standardised& s, std::size_t T, double step, std::size_t apart,
                const KymographParams& params) {
@@ -93,6 +95,8 @@ BinLag bestLag(const Standardised& s, std::size_t T, double step, std::size_t ap
   }
   out.lag = (double(at) + shift) * step;
   out.alignment = std::isfinite(best) ? best : 0.0;
+  out.found = std::isfinite(best);
+  out.at_limit = out.found && reach > 0 && (at == -reach || at == reach);
   return out;
 }
 
@@ -162,18 +166,26 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
     k.bank_lag = next.lag, k.bank_alignment = next.alignment;
     k.bank_wave_speed = waveSpeed(k.bin_width, k.bank_lag);
     // How far the bank bands travel: bins 1 .. B/2 apart, and the speed through the origin of
-    // separation against lag over those still aligned.
+    // separation against lag over the separations aligned without a break from 1 bin on. A
+    // separation with no usable pair, or whose best lag is the search's limit, is NaN.
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     double dl = 0, ll = 0;
+    bool unbroken = true;
     for (std::size_t apart = 1; apart <= B / 2; ++apart) {
       const BinLag r = bestLag(bank, T, step, apart, params);
+      const bool measured = r.found && !r.at_limit;
       const double separation = double(apart) * k.bin_width;
-      k.bank_reach_lag.push_back(r.lag), k.bank_reach_alignment.push_back(r.alignment);
-      if (r.alignment >= params.reach_alignment) {
+      k.bank_reach_lag.push_back(measured ? r.lag : kNaN);
+      k.bank_reach_alignment.push_back(r.found ? r.alignment : kNaN);
+      unbroken = unbroken && measured && r.alignment >= params.reach_alignment;
+      if (unbroken) {
         dl += separation * r.lag, ll += r.lag * r.lag;
         k.bank_reach_distance = separation;
       }
     }
-    k.bank_reach_speed = ll > 0 ? dl / ll : std::numeric_limits<double>::quiet_NaN();
+    if (k.bank_reach_distance > 0) {
+      k.bank_reach_speed = ll > 0 ? dl / ll : std::numeric_limits<double>::infinity();
+    }
   }
   return k;
 }

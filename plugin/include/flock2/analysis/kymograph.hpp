@@ -66,13 +66,16 @@ struct Kymograph {
   double bank_wave_speed = 0;  ///< bin_width / bank_lag [m/s]; infinite for lag 0
   double bank_alignment = 0;   ///< the mean product at bank_lag
   /// How far the bank bands travel: for bins n = 1 .. bins/2 apart (entry n - 1), the best lag
-  /// [s] and the alignment at it of the bank angle, found as bank_lag is for n = 1.
+  /// [s] and the alignment at it of the bank angle, found as bank_lag is for n = 1; NaN where no
+  /// pair of usable bins is n apart, and the lag NaN where it is the search's limit (max_lag, or
+  /// half the tracks' span: the peak may lie beyond).
   std::vector<double> bank_reach_lag, bank_reach_alignment;
   /// separation = speed x lag fitted through the origin (least squares) over the separations
-  /// aligned at least reach_alignment [m/s]: the bands' speed across the flock, negative toward
-  /// -axis; NaN if no separation is that aligned (or without attitude).
+  /// from 1 bin on that are measured and aligned at least reach_alignment without a break [m/s]:
+  /// the bands' speed across the flock, negative toward -axis; infinite if all their lags are
+  /// 0; NaN if even the next bin is not that aligned (or without attitude).
   double bank_reach_speed = std::numeric_limits<double>::quiet_NaN();
-  double bank_reach_distance = 0;  ///< the largest separation in that fit [m]
+  double bank_reach_distance = 0;  ///< the largest separation in that fit, 0 if none [m]
 };
 
 /// Kymograph of every bird of `tracks` (at least 3 samples).
