@@ -162,9 +162,6 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
   k.wave_speed = waveSpeed(k.bin_width, k.lag);
   if (attitude) {
     const Standardised bank = standardised(k.bank, k.birds, T, params);
-    const BinLag next = bestLag(bank, T, step, 1, params);
-    k.bank_lag = next.lag, k.bank_alignment = next.alignment;
-    k.bank_wave_speed = waveSpeed(k.bin_width, k.bank_lag);
     // How far the bank bands travel: bins 1 .. B/2 apart, and the speed through the origin of
     // separation against lag over the separations aligned without a break from 1 bin on. A
     // separation with no usable pair, or whose best lag is the search's limit, is NaN.
@@ -173,6 +170,10 @@ Kymograph measureKymograph(const FlockTracks& tracks, const KymographParams& par
     bool unbroken = true;
     for (std::size_t apart = 1; apart <= B / 2; ++apart) {
       const BinLag r = bestLag(bank, T, step, apart, params);
+      if (apart == 1) {  // the neighbouring bins: the bank's own lag and wave speed
+        k.bank_lag = r.lag, k.bank_alignment = r.alignment;
+        k.bank_wave_speed = waveSpeed(k.bin_width, k.bank_lag);
+      }
       const bool measured = r.found && !r.at_limit;
       const double separation = double(apart) * k.bin_width;
       k.bank_reach_lag.push_back(measured ? r.lag : kNaN);
