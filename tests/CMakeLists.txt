@@ -38,6 +38,7 @@ add_executable(flock2_tests
   world/obstacle_field_test.cpp
   world/hunter_test.cpp
   render/renderer_test.cpp
+  render/scene_renderer_test.cpp
   fuzz/fuzz_regressions_test.cpp
   fuzz/fuzz_checks.cpp
 )

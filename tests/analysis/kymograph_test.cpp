@@ -30,17 +30,23 @@ TEST(Kymograph, APlantedTurnMovesAlongTheLongAxisAtItsSpeed) {
   for (double b : k.bank) EXPECT_NEAR(b, 0.0, 1e-9);
 }
 
-TEST(Kymograph, AlongTheFlightItSeesATurnCrossTheFlockThatTheLongAxisDoesNot) {
-  // A flock 60 m deep along its flight (+x, x from 0 to 60 m) and 120 m wide (z, its long
-  // axis); a plane turn enters at the back at 1 s (the source 100 km behind) and travels forward
-  // at 20 m/s, leaving the front at 4.5 s. Bins of 3 m are 0.15 s apart: 7.5 samples of 0.02 s,
-  // so a whole-sample lag alone would give 21.4 or 18.75 m/s; the parabola's vertex is judged
-  // within 1 m/s (a peak that is not a parabola leaves it a few per cent off).
+// A flock 60 m deep along its flight (+x, x from 0 to 60 m) and 120 m wide (z, its long axis);
+// a banked plane turn enters at the back at 1 s (the source 100 km behind) and travels forward
+// at 20 m/s, leaving the front at 4.5 s. Bins of 3 m are 0.15 s apart: 7.5 samples of 0.02 s.
+constexpr double kAlongTheFlightSpeed = 20.0;  // [m/s]
+FlockTracks turnAlongTheFlight() {
   const std::vector<Vec3> lattice = test::cubicLattice(61, 3, 121, 1.0, Vec3(0, 50, 0));
-  const double source_x = -1.0e5, speed = 20.0;
-  const FlockTracks tracks = test::plantedTurn(lattice, Vec3(source_x, 51, 60), speed,
-                                               1.0 + source_x / speed, 0.5, 6.0, 0.02,
-                                               /*banked=*/true);
+  const double source_x = -1.0e5;
+  return test::plantedTurn(lattice, Vec3(source_x, 51, 60), kAlongTheFlightSpeed,
+                           1.0 + source_x / kAlongTheFlightSpeed, 0.5, 6.0, 0.02,
+                           /*banked=*/true);
+}
+
+TEST(Kymograph, AlongTheFlightItSeesATurnCrossTheFlockThatTheLongAxisDoesNot) {
+  // A whole-sample lag alone would give 21.4 or 18.75 m/s; the parabola's vertex is judged
+  // within 1 m/s (a peak that is not a parabola leaves it a few per cent off).
+  const double speed = kAlongTheFlightSpeed;
+  const FlockTracks tracks = turnAlongTheFlight();
   KymographParams along_flight;
   along_flight.axis = KymographAxis::kVelocity;
   const Kymograph flight = measureKymograph(tracks, along_flight);
@@ -68,6 +74,33 @@ TEST(Kymograph, AlongTheFlightItSeesATurnCrossTheFlockThatTheLongAxisDoesNot) {
   // Every bin along z turns within 0.004 s of the others (the source's curvature): no travel.
   EXPECT_LE(std::abs(across.lag), 0.002);
   EXPECT_GT(std::abs(across.wave_speed), 2000.0);
+}
+
+TEST(Kymograph, TheReachStopsAtTheFirstSeparationWhoseLagIsAtTheSearchLimit) {
+  // The turn along the flight, searched only 0.5 s either way: bins 1-3
+  // apart lag 0.15-0.45 s. At 4-6 bins (0.6-0.9 s) the best lag is the limit itself and the
+  // peak may lie beyond it, so those separations are NaN, though their pairs were found; from 7
+  // bins on the pulses no longer overlap within the search and the flat product's best lag is
+  // unaligned. The fit stops at 9 m.
+  const double speed = kAlongTheFlightSpeed;
+  const FlockTracks tracks = turnAlongTheFlight();
+  KymographParams params;
+  params.axis = KymographAxis::kVelocity;
+  params.max_lag = 0.5;
+  const Kymograph k = measureKymograph(tracks, params);
+  ASSERT_EQ(k.bank_reach_lag.size(), 10u);
+  for (std::size_t n = 1; n <= 3; ++n)
+    EXPECT_NEAR(k.bank_reach_lag[n - 1], double(n) * 3.0 / speed, 0.01) << n << " bins";
+  for (std::size_t n = 4; n <= 6; ++n) {
+    EXPECT_TRUE(std::isnan(k.bank_reach_lag[n - 1])) << n << " bins";
+    EXPECT_FALSE(std::isnan(k.bank_reach_alignment[n - 1])) << n << " bins: pairs were found";
+  }
+  for (std::size_t n = 7; n <= 10; ++n)
+    EXPECT_LT(k.bank_reach_alignment[n - 1], params.reach_alignment) << n << " bins";
+  std::printf("[measured] searched 0.5 s: reach %.1f m at %.2f m/s\n", k.bank_reach_distance,
+              k.bank_reach_speed);
+  EXPECT_NEAR(k.bank_reach_distance, 9.0, 1e-9);
+  EXPECT_NEAR(k.bank_reach_speed, speed, 0.5);
 }
 
 TEST(Kymograph, ASimultaneousTurnHasNoTravel) {

@@ -22,6 +22,7 @@ struct Gl {
 };
 Gl& gl() {
   static Gl instance;
+  instance.context.makeCurrent();  // another suite's context may have been current
   return instance;
 }
 

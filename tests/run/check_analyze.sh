@@ -52,6 +52,19 @@ for f in field.md observables.csv correlation.csv kymograph.csv propagation.csv;
   [ -s "$h5/analysis/$f" ] || { echo "FAIL: missing $h5/analysis/$f"; cat "$h5.analyze"; exit 1; }
 done
 same_rows "h5md " "$out/observables.csv" "$h5/analysis/observables.csv" || exit 1
+# A trajectory whose third snapshot repeats the second's time is refused, naming the line.
+bad="$out-badtime"
+rm -rf "$bad" && mkdir -p "$bad"
+cp "$out/scene.toml" "$bad/"
+awk -F, -v OFS=, 'NR == 1 { print; next }
+  $1 != last { last = $1; ++k; if (k == 2) t2 = $2; if (k == 3) { line = NR } }
+  k == 3 { $2 = t2 } { print } END { print line > "/dev/stderr" }' \
+  "$out/trajectory.csv" > "$bad/trajectory.csv" 2> "$bad.line"
+"$flock2" analyze "$bad" --quiet > "$bad.analyze" 2>&1
+rc=$?
+[ "$rc" -eq 2 ] || { echo "FAIL: repeated time: exit $rc"; cat "$bad.analyze"; exit 1; }
+grep -q "trajectory.csv:$(cat "$bad.line"): the snapshot at t = .* s does not follow the one before it" \
+  "$bad.analyze" || { echo "FAIL: repeated time message"; cat "$bad.analyze"; exit 1; }
 # Without a trajectory the run's observables.csv makes the table.
 mkdir -p "$out-notraj"
 cp "$out/scene.toml" "$out/observables.csv" "$out/final_state.csv" "$out-notraj/"

@@ -158,6 +158,7 @@ TEST(SceneSchema, EveryKeyHasAMeaningAndEveryChoiceItsNames) {
   }
   EXPECT_STREQ(nameOf(SceneModel::kReynolds), "reynolds");
   EXPECT_STREQ(nameOf(RenderColour::kAcceleration), "acceleration");
+  EXPECT_STREQ(nameOf(RenderColour::kBank), "bank");
   EXPECT_STREQ(nameOf(TargetRule::kIsolated), "isolated");
 }
 

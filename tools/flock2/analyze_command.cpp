@@ -60,6 +60,13 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A snapshot time [s] for a message, with every digit a trajectory keeps.
+std::string timeText(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", t);
+  return buf;
+}
+
 // The snapshots of trajectory.csv with from <= t <= to, every bird, continuous in time.
 FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double from, double to,
                            Progress& progress) {
@@ -71,7 +78,7 @@ FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double 
   FlockTracks tracks;
   std::vector<Vec3> p, v, w;
   std::vector<Quat> q;
-  double step = kNaN, time = 0;
+  double step = kNaN, time = 0, previous_step = kNaN;
   auto flush = [&] {
     if (p.empty()) return;
     if (time >= from - 1e-9 && time <= to + 1e-9) {
@@ -90,7 +97,15 @@ FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double 
   while (csv.next(row)) {
     if (row[std::size_t(c_step)] != step) {
       flush();
+      const double previous = time;
       step = row[std::size_t(c_step)], time = row[std::size_t(c_time)];
+      if (!std::isnan(previous_step) && !(time > previous)) {
+        throw InputError(file.string() + ":" + std::to_string(csv.line()) +
+                         ": the snapshot at t = " + timeText(time) +
+                         " s does not follow the one before it (t = " + timeText(previous) +
+                         " s); a trajectory's times must increase");
+      }
+      previous_step = step;
       if (time > to + 1e-9) break;
     }
     if (row[std::size_t(c_bird)] != double(p.size())) {
@@ -122,6 +137,11 @@ FlockTracks readH5mdTrajectory(const fs::path& file, const PeriodicBox& box, dou
   FlockSnapshot frame;
   for (std::size_t k = 0; k < h5.frames(); ++k) {
     const double time = h5.times()[k];
+    if (k > 0 && !(time > h5.times()[k - 1])) {
+      throw InputError(file.string() + ": frame " + std::to_string(k) +
+                       " at t = " + timeText(time) + " s does not follow the one before it (t = " +
+                       timeText(h5.times()[k - 1]) + " s); a trajectory's times must increase");
+    }
     if (time < from - 1e-9) continue;
     if (time > to + 1e-9) break;
     h5.read(k, frame);

@@ -382,6 +382,16 @@ Colour rampColour(double t) {
   return stops[k] * (1.f - f) + stops[k + 1] * f;
 }
 
+Colour divergingColour(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  // Piecewise linear through blue, a light grey, red.
+  const Colour stops[3] = {{0.10f, 0.25f, 0.85f}, {0.85f, 0.85f, 0.85f}, {0.85f, 0.10f, 0.10f}};
+  const double s = t * 2.0;
+  const int k = std::min(1, int(s));
+  const float f = float(s - k);
+  return stops[k] * (1.f - f) + stops[k + 1] * f;
+}
+
 namespace {
 
 // A 3x5 pixel font: each glyph is five rows of three bits, most significant bit on the left.
@@ -445,13 +455,13 @@ void drawLabel(Image& image, int x, int y, const std::string& s, int scale, cons
   }
 }
 
-void drawRampLegend(Image& image, double lo, double hi, const char* unit) {
+void drawRampLegend(Image& image, double lo, double hi, const char* unit, Colour (*ramp)(double)) {
   const int scale = std::max(1, image.height / 360);
   const int bar_w = 6 * scale, bar_h = image.height / 3;
   const int x0 = image.width - bar_w - 30 * scale, y0 = image.height / 3;
   const Colour ink{0.1f, 0.1f, 0.1f};
   for (int y = 0; y < bar_h; ++y) {
-    const Colour c = rampColour(1.0 - double(y) / (bar_h - 1));
+    const Colour c = ramp(1.0 - double(y) / (bar_h - 1));
     for (int x = 0; x < bar_w; ++x) put(image, x0 + x, y0 + y, c);
   }
   char label[32];

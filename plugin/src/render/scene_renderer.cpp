@@ -104,6 +104,12 @@ Image SceneRenderer::render(double time) {
     const auto reacting = scene_.escape()->reacting();
     for (std::size_t i = 0; i < n && i < reacting.size(); ++i)
       if (reacting[i]) bird_colours_[i] = kReacting;
+  } else if (mode == RenderColour::kBank) {
+    const double bank_max = settings_.bank_max * kPi / 180.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double bank = bankAngleOf(BodyFrame::of(birds_.orientation[i]));
+      bird_colours_[i] = divergingColour(0.5 + 0.5 * bank / bank_max);
+    }
   } else if (mode == RenderColour::kAcceleration) {
     for (std::size_t i = 0; i < n; ++i) {
       bird_colours_[i] =
@@ -136,6 +142,8 @@ Image SceneRenderer::render(double time) {
   drawLabel(image, 4 * scale, 4 * scale, label, scale, Colour(0.1f, 0.1f, 0.1f));
   if (mode == RenderColour::kAcceleration)
     drawRampLegend(image, 0.0, settings_.acceleration_max, "rad/s^2");
+  if (mode == RenderColour::kBank)
+    drawRampLegend(image, -settings_.bank_max, settings_.bank_max, "deg", divergingColour);
   return image;
 }
 

@@ -357,9 +357,14 @@ void renderKeys(V& v, RenderSettings& r) {
   v.choice("colour", r.colour,
            "plain; boundary (birds the boundary term acts on, in the paper's orange); "
            "acceleration (|angular acceleration| on a ramp from 0 to acceleration_max, with a "
-           "legend); reacting (birds reacting to a predator, red) (`--colour`)");
+           "legend); reacting (birds reacting to a predator, red); bank (each bird's bank angle, "
+           "blue for the left wing down, grey level, red for the right wing down, from -bank_max "
+           "to +bank_max, with a legend: the bank bands that cross the flock) (`--colour`)");
   v.number("acceleration_max", r.acceleration_max, above(0), "rad/s^2",
            "top of the acceleration ramp");
+  v.angle("bank_max", r.bank_max, {0, 180, false, true},
+          "the bank ramp's ends, -bank_max and +bank_max (bank: the roll of the up axis about "
+          "the forward axis, as flock2 analyze's kymograph)");
   v.number("bird_scale", r.bird_scale, {0, 1000, true, false}, "",
            "birds (and predators) drawn this many times life size, so single birds show at "
            "flock distances");

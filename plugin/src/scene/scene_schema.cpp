@@ -22,7 +22,8 @@ FLOCK2_NAMES(ObstacleKind, {ObstacleKind::kBox, "box"}, {ObstacleKind::kSphere, 
              {ObstacleKind::kMesh, "mesh"})
 FLOCK2_NAMES(RenderLook, {RenderLook::kMesh, "mesh"}, {RenderLook::kDart, "dart"})
 FLOCK2_NAMES(RenderColour, {RenderColour::kPlain, "plain"}, {RenderColour::kBoundary, "boundary"},
-             {RenderColour::kAcceleration, "acceleration"}, {RenderColour::kReacting, "reacting"})
+             {RenderColour::kAcceleration, "acceleration"}, {RenderColour::kReacting, "reacting"},
+             {RenderColour::kBank, "bank"})
 FLOCK2_NAMES(CameraMode, {CameraMode::kFixed, "fixed"}, {CameraMode::kOrbit, "orbit"},
              {CameraMode::kFollow, "follow"})
 FLOCK2_NAMES(TargetReading, {TargetReading::kLiteral, "literal"},

@@ -84,13 +84,19 @@ class Renderer {
 /// A colour ramp (dark blue -> cyan -> yellow -> red) at t in [0, 1] (clamped).
 Colour rampColour(double t);
 
+/// A diverging ramp for a signed quantity at t in [0, 1] (clamped): blue at 0, a light grey at
+/// 0.5, red at 1.
+Colour divergingColour(double t);
+
 /// Writes `text` (digits, letters, '/', '^', '.', '-', '+', ':', ' ') into `image` with its
 /// top-left corner at pixel (x, y), `scale` pixels per font pixel (a 3x5 font).
 void drawLabel(Image& image, int x, int y, const std::string& text, int scale,
                const Colour& colour);
 
-/// Draws a vertical colour-ramp legend into the right edge of `image`, labelled with `lo` and
-/// `hi` and a short unit text (digits, letters a-z, '/', '^', '.', '-', '+', ' ').
-void drawRampLegend(Image& image, double lo, double hi, const char* unit);
+/// Draws a vertical legend of `ramp` (rampColour or divergingColour) into the right edge of
+/// `image`, labelled with `lo` and `hi` and a short unit text (digits, letters a-z, '/', '^',
+/// '.', '-', '+', ' ').
+void drawRampLegend(Image& image, double lo, double hi, const char* unit,
+                    Colour (*ramp)(double) = rampColour);
 
 }  // namespace flock2

@@ -53,6 +53,7 @@ enum class RenderColour {
   kBoundary,      ///< "boundary": birds the boundary term acts on, in the paper's orange
   kAcceleration,  ///< "acceleration": |angular acceleration| on a colour ramp, with a legend
   kReacting,      ///< "reacting": birds reacting to a predator
+  kBank,          ///< "bank": the signed bank angle on a diverging ramp, with a legend
 };
 /// [render] camera.
 enum class CameraMode {
@@ -130,6 +131,7 @@ struct RenderSettings {
   RenderLook look = RenderLook::kMesh;
   RenderColour colour = RenderColour::kPlain;
   double acceleration_max = 50.0;  ///< top of the acceleration ramp [rad/s^2]
+  double bank_max = 45.0;          ///< the bank ramp runs from -bank_max to +bank_max [deg]
   double bird_scale = 3.0;         ///< birds drawn this many times life size, to show at distance
   /// Bird and predator meshes; relative paths from the scene file's folder, stored absolute.
   /// Defaults: this project's meshes/starling.obj and meshes/falcon.obj.
