@@ -5,14 +5,18 @@ A probe for docs/murmuration/readings.md, not part of the suite. It reads the ky
 that `flock2 analyze RUN --kymograph-axis velocity` wrote (bins along the flight, +position
 the direction of flight) and prints, over the bins holding at least MIN birds:
 
-- per bin: its position [m], its birds, and the s.d. of its mean bank angle over time [deg]
-  (the bands' amplitude: rising toward the back means they grow as they travel);
+- per bin: its position [m], its birds, the s.d. over time of its mean bank angle [deg], and
+  the same less the mean over bins at each time (the flock-wide turning taken out: the bands'
+  own amplitude; rising toward the back means they grow as they travel);
 - the bands' spectrum: the share of the mean over bins of |FFT|^2 of each bin's bank, less the
   mean over bins at that time (the flock-wide turning) and its own mean, in bands of frequency
   (Hann window, the whole series);
 - the spatial autocorrelation of the bank profile along the flight, averaged over time: its
   first zero [m] is a quarter wavelength for a sine, so four times it estimates the bands'
   wavelength (two bands, one of each sign).
+
+The bins kept must be one unbroken run (a thinly filled bin inside the flock is refused, as
+are fewer than three bins and a kymograph without bank angles).
 
 Usage: band_probe.py RUN [MIN]   (MIN default 20 birds; numpy)
 """
@@ -31,20 +35,26 @@ def main(argv):
     times = np.unique(data["time_s"])
     positions = np.unique(data["position_m"])
     T, B = len(times), len(positions)
-    if T * B != len(data):
-        sys.exit(f"band_probe.py: {path}: {len(data)} rows are not {T} times x {B} bins")
+    if T * B != len(data) or np.any(data["time_s"] != np.repeat(times, B)) or np.any(
+            data["position_m"] != np.tile(positions, T)):
+        sys.exit(f"band_probe.py: {path}: not {T} times x {B} bins, time-major, bins ascending")
     bank = data["bank_deg"].reshape(T, B)
     birds = data["birds"].reshape(T, B)[0]
-    keep = birds >= minimum
+    keep = np.nonzero(birds >= minimum)[0]
+    if len(keep) < 3 or keep[-1] - keep[0] + 1 != len(keep):
+        sys.exit(f"band_probe.py: {path}: the bins with >= {minimum} birds ({list(keep)}) are not "
+                 "one run of three or more; lower MIN")
     x, bank = positions[keep], bank[:, keep]
-    print(f"{path}: {T} samples over {times[0]:g}-{times[-1]:g} s, {keep.sum()} of {B} bins "
+    if not np.all(np.isfinite(bank)):
+        sys.exit(f"band_probe.py: {path}: no bank angles (a trajectory without attitude?)")
+    print(f"{path}: {T} samples over {times[0]:g}-{times[-1]:g} s, {len(keep)} of {B} bins "
           f"with >= {minimum} birds")
-    print("bin position [m] (+ = front), birds, bank s.d. [deg]")
-    for p, n, sd in zip(x, birds[keep], bank.std(axis=0)):
-        print(f"  {p:8.1f} {int(n):6d} {sd:7.2f}")
-    step = (times[-1] - times[0]) / (T - 1)
-    # Spatial autocorrelation below and the spectrum: the profile's mean over bins removed.
+    # The profile along the flight less its mean over bins: the flock-wide turning taken out.
     profile = bank - bank.mean(axis=1, keepdims=True)
+    print("bin position [m] (+ = front), birds, bank s.d. [deg], less the flock-wide turning")
+    for p, n, sd, band in zip(x, birds[keep], bank.std(axis=0), profile.std(axis=0)):
+        print(f"  {p:8.1f} {int(n):6d} {sd:7.2f} {band:7.2f}")
+    step = (times[-1] - times[0]) / (T - 1)
     z = profile - profile.mean(axis=0)
     power = (np.abs(np.fft.rfft(z * np.hanning(T)[:, None], axis=0)) ** 2).mean(axis=1)
     freq = np.fft.rfftfreq(T, step)

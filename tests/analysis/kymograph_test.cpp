@@ -91,6 +91,8 @@ TEST(Kymograph, TheReachStopsAtTheFirstSeparationWhoseLagIsAtTheSearchLimit) {
   ASSERT_EQ(k.bank_reach_lag.size(), 10u);
   for (std::size_t n = 1; n <= 3; ++n)
     EXPECT_NEAR(k.bank_reach_lag[n - 1], double(n) * 3.0 / speed, 0.01) << n << " bins";
+  // Four bins apart the pairs are still aligned: only the limit keeps it out of the fit.
+  EXPECT_GE(k.bank_reach_alignment[3], params.reach_alignment);
   for (std::size_t n = 4; n <= 6; ++n) {
     EXPECT_TRUE(std::isnan(k.bank_reach_lag[n - 1])) << n << " bins";
     EXPECT_FALSE(std::isnan(k.bank_reach_alignment[n - 1])) << n << " bins: pairs were found";

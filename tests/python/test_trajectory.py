@@ -2,6 +2,7 @@
 H5MD's, read_trajectory reads both formats, and an interrupted run leaves a readable file."""
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -150,3 +151,16 @@ os._exit(0)   # dies without closing: frames 0, 10, ..., 50 were flushed
                    env={**os.environ})
     frames, step, _ = frames_of(out / "trajectory.h5.partial")
     assert frames == 6 and list(step) == [0, 10, 20, 30, 40, 50]
+
+
+def test_analyze_refuses_an_h5md_file_whose_times_do_not_increase(runs, tmp_path):
+    bad = tmp_path / "bad"
+    shutil.copytree(runs[1], bad)
+    with h5py.File(bad / "trajectory.h5", "r+") as f:
+        t = f["particles/birds/position/time"]
+        t[2] = t[1]
+        repeated = t[1]
+    done = cli("analyze", bad, "--quiet", check=False)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert (f"trajectory.h5: frame 2 (from 0) at t = {repeated:.10g} s does not follow the one "
+            f"before it (t = {repeated:.10g} s)") in done.stderr

@@ -15,6 +15,7 @@ constexpr int kWidth = 320, kHeight = 240;
 
 // One context and renderer for the whole suite (creating them is the slow part).
 struct Gl {
+  ~Gl() { context.makeCurrent(); }  // the renderer's GL objects go with this context
   OffscreenContext context{kWidth, kHeight};
   Renderer renderer{kWidth, kHeight};
   int starling = renderer.upload(

@@ -4,8 +4,9 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 
 #include "bullet/test_world.hpp"
 #include "flock2/flight/body_state.hpp"
@@ -71,39 +72,61 @@ TEST(SceneRenderer, BankColourPaintsTheRightWingDownRedTheLeftBlueAndLevelGrey) 
   btRigidBody& body = birdBody(w.world);
   OffscreenContext gl(int(scene.render.width), int(scene.render.height));
 
-  const auto renderAtBank = [&](double roll_deg, RenderColour colour, double& bank_deg) {
-    // Roll about the forward axis (+x) by roll_deg; bankAngleOf names the sign.
-    const Quat q(Eigen::AngleAxisd(roll_deg * std::numbers::pi / 180.0, Vec3::UnitX()));
-    bank_deg = bankAngleOf(BodyFrame::of(q)) * 180.0 / std::numbers::pi;
+  // The bird rolled by roll_deg about its forward axis (+x), drawn in `colour` with the bank
+  // ramp's ends at +-bank_max_deg; `bank_deg` is its bank as bankAngleOf measures it.
+  const auto renderAtRoll = [&](double roll_deg, RenderColour colour, double bank_max_deg,
+                                double& bank_deg) {
+    const Quat q(Eigen::AngleAxisd(radians(roll_deg), Vec3::UnitX()));
+    bank_deg = degrees(bankAngleOf(BodyFrame::of(q)));
     btTransform t = body.getWorldTransform();
     t.setRotation(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())));
     body.setWorldTransform(t);
     RenderSettings settings = scene.render;
     settings.colour = colour;
+    settings.bank_max = bank_max_deg;
     SceneRenderer painter(w.world, *inst, settings);
     return painter.render(0.0);
   };
+  // The bird's mean colour at a roll, against the same bird drawn plain.
+  const auto birdAtRoll = [&](double roll_deg, double bank_max_deg, double& bank_deg) {
+    int pixels = 0;
+    const Colour c =
+        birdColour(renderAtRoll(roll_deg, RenderColour::kBank, bank_max_deg, bank_deg),
+                   renderAtRoll(roll_deg, RenderColour::kPlain, bank_max_deg, bank_deg), pixels);
+    EXPECT_GT(pixels, 20) << roll_deg << " deg";
+    return c;
+  };
 
-  double right = 0, left = 0, level = 0;
-  // Rolling one way banks the right wing down (positive); the other way the left.
-  const double roll =
-      bankAngleOf(BodyFrame::of(Quat(Eigen::AngleAxisd(0.5, Vec3::UnitX())))) > 0 ? 30.0 : -30.0;
-  int pixels = 0;
-  const Colour red = birdColour(renderAtBank(roll, RenderColour::kBank, right),
-                                renderAtBank(roll, RenderColour::kPlain, right), pixels);
+  // Rolling +30 deg about +x puts the right wing (the side axis, +z) down: a positive bank.
+  double right = 0, left = 0, level = 0, right_wide = 0;
+  const Colour red = birdAtRoll(30.0, 45.0, right);
   EXPECT_NEAR(right, 30.0, 1e-6);
-  EXPECT_GT(pixels, 20);
-  EXPECT_GT(red.x(), 1.5f * red.z()) << red.transpose();  // lit and edge-blended
-  const Colour blue = birdColour(renderAtBank(-roll, RenderColour::kBank, left),
-                                 renderAtBank(-roll, RenderColour::kPlain, left), pixels);
+  // Red, not the acceleration ramp's orange: green and blue alike (lit and edge-blended).
+  EXPECT_GT(red.x(), 1.5f * red.z()) << red.transpose();
+  EXPECT_NEAR(red.y(), red.z(), 0.25f * red.x()) << red.transpose();
+  const Colour blue = birdAtRoll(-30.0, 45.0, left);
   EXPECT_NEAR(left, -30.0, 1e-6);
-  EXPECT_GT(pixels, 20);
   EXPECT_GT(blue.z(), 1.5f * blue.x()) << blue.transpose();
-  const Colour grey = birdColour(renderAtBank(0.0, RenderColour::kBank, level),
-                                 renderAtBank(0.0, RenderColour::kPlain, level), pixels);
+  // Level is a neutral grey (the acceleration ramp's middle is green).
+  const Colour grey = birdAtRoll(0.0, 45.0, level);
   EXPECT_NEAR(level, 0.0, 1e-9);
-  EXPECT_GT(pixels, 20);
   EXPECT_NEAR(grey.x(), grey.z(), 0.1f * grey.z()) << grey.transpose();
+  EXPECT_NEAR(grey.y(), grey.x(), 0.15f * grey.x()) << grey.transpose();
+  // The same bank on a ramp twice as wide is nearer the grey.
+  const Colour pale = birdAtRoll(30.0, 90.0, right_wide);
+  EXPECT_LT(pale.x() - pale.z(), 0.8f * (red.x() - red.z()))
+      << pale.transpose() << " against " << red.transpose();
+
+  // The legend at the right edge: red at its top, grey in its middle, blue at its bottom.
+  const Image image = renderAtRoll(0.0, RenderColour::kBank, 45.0, level);
+  const int bar_h = image.height / 3, x = image.width - 30 - 3, top = image.height / 3;
+  const std::uint8_t *hi = image.at(x, top + 1), *mid = image.at(x, top + bar_h / 2),
+                     *lo = image.at(x, top + bar_h - 2);
+  EXPECT_GT(hi[0], 2 * hi[2]);
+  EXPECT_NEAR(int(mid[0]), int(mid[1]), 8);
+  EXPECT_NEAR(int(mid[0]), int(mid[2]), 8);
+  EXPECT_GT(int(mid[0]), 180);
+  EXPECT_GT(lo[2], 2 * lo[0]);
 }
 
 TEST(SceneRenderer, TheDivergingRampRunsBlueGreyRedAndClamps) {

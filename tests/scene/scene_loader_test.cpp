@@ -302,6 +302,9 @@ TEST(SceneLoader, AnAngleThatLooksLikeRadiansIsAcceptedWithAWarning) {
   EXPECT_EQ(s.warnings[0],
             "test.toml:9:7: [social] fov: 5.06 degrees is less than 2 pi; angles are in degrees "
             "here (the default is 290.0); if you meant 5.06 rad, write 289.9");
+  // Nor is a value that read as radians would be out of range (5 rad = 286.5 > 180).
+  EXPECT_TRUE(
+      parseScene(std::string(kMinimal) + "[render]\nbank_max = 5\n", "t.toml").warnings.empty());
   // Plausible degrees, and keys whose default is small, are not warned about.
   EXPECT_TRUE(
       parseScene(std::string(kMinimal) + "[social]\nfov = 120\n", "t.toml").warnings.empty());
@@ -395,6 +398,9 @@ TEST(SceneLoader, RenderSettingsAndAnUnknownBirdMeshPath) {
             "--set render.bird_mesh: [render] bird_mesh: /no/such/bird.obj: no such file");
   EXPECT_EQ(failure(kMinimal, {"render.width=0"}),
             "--set render.width: [render] width: expected an integer in [16, 16384] pixels, got 0");
+  EXPECT_EQ(failure(kMinimal, {"render.bank_max=0"}),
+            "--set render.bank_max: [render] bank_max: expected a number in (0.0, 180.0] degrees, "
+            "got 0");
   EXPECT_EQ(failure(kMinimal, {"render.camera=\"drone\""}),
             "--set render.camera: [render] camera: expected one of \"fixed\", \"orbit\", "
             "\"follow\", got \"drone\"");

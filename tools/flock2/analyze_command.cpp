@@ -139,8 +139,9 @@ FlockTracks readH5mdTrajectory(const fs::path& file, const PeriodicBox& box, dou
     const double time = h5.times()[k];
     if (k > 0 && !(time > h5.times()[k - 1])) {
       throw InputError(file.string() + ": frame " + std::to_string(k) +
-                       " at t = " + timeText(time) + " s does not follow the one before it (t = " +
-                       timeText(h5.times()[k - 1]) + " s); a trajectory's times must increase");
+                       " (from 0) at t = " + timeText(time) +
+                       " s does not follow the one before it (t = " + timeText(h5.times()[k - 1]) +
+                       " s); a trajectory's times must increase");
     }
     if (time < from - 1e-9) continue;
     if (time > to + 1e-9) break;

@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--camera", render.camera,
                          "fixed, orbit or follow (default [render] camera)");
   render_cmd->add_option("--colour", render.colour,
-                         "plain, boundary, acceleration, reacting or bank (default [render] colour)");
+                         "plain, boundary, acceleration, reacting or bank "
+                         "(default [render] colour)");
   render_cmd->add_option("--look", render.look, "mesh or dart (default [render] look)");
 
   CLI::App* bench_cmd = app.add_subcommand("bench",

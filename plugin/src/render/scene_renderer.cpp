@@ -105,7 +105,7 @@ Image SceneRenderer::render(double time) {
     for (std::size_t i = 0; i < n && i < reacting.size(); ++i)
       if (reacting[i]) bird_colours_[i] = kReacting;
   } else if (mode == RenderColour::kBank) {
-    const double bank_max = settings_.bank_max * kPi / 180.0;
+    const double bank_max = radians(settings_.bank_max);
     for (std::size_t i = 0; i < n; ++i) {
       const double bank = bankAngleOf(BodyFrame::of(birds_.orientation[i]));
       bird_colours_[i] = divergingColour(0.5 + 0.5 * bank / bank_max);

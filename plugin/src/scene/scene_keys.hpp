@@ -362,7 +362,7 @@ void renderKeys(V& v, RenderSettings& r) {
            "to +bank_max, with a legend: the bank bands that cross the flock) (`--colour`)");
   v.number("acceleration_max", r.acceleration_max, above(0), "rad/s^2",
            "top of the acceleration ramp");
-  v.angle("bank_max", r.bank_max, {0, 180, false, true},
+  v.angle("bank_max", r.bank_max, {0, 180, true, false},
           "the bank ramp's ends, -bank_max and +bank_max (bank: the roll of the up axis about "
           "the forward axis, as flock2 analyze's kymograph)");
   v.number("bird_scale", r.bird_scale, {0, 1000, true, false}, "",

@@ -161,8 +161,9 @@ void TableReader::angle(const char* key, double& out, Range range, const char* d
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   number(key, out, range, "degrees", doc);
   constexpr double kTwoPi = 2 * kPi;
+  // Only when the value read as radians would be allowed too: else it cannot have meant them.
   if (n && out != default_deg && out != 0 && std::abs(out) < kTwoPi &&
-      std::abs(default_deg) >= 15) {
+      std::abs(default_deg) >= 15 && range.contains(degrees(out))) {
     ctx_->warn(at(*n, key), label(key) + fmt(out) + " degrees is less than 2 pi; angles are in " +
                                 "degrees here (the default is " + fmt(default_deg) +
                                 "); if you meant " + fmt(out) + " rad, write " +

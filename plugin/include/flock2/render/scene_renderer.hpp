@@ -28,7 +28,8 @@ class SceneRenderer {
   ~SceneRenderer();
 
   /// Renders the current state at simulated time `time` [s] (it moves orbit cameras), with the
-  /// time and colour mode written in the corner and the ramp legend in "acceleration" mode.
+  /// time and colour mode written in the corner and the ramp legend in "acceleration" and
+  /// "bank" modes.
   Image render(double time);
   /// The camera of the last render().
   const Camera& camera() const { return camera_; }
