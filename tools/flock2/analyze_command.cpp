@@ -67,6 +67,15 @@ std::string timeText(double t) {
   return buf;
 }
 
+// The error for a snapshot at `time` [s] that does not come after the one before it at
+// `previous` [s]; `where` names the file and line or frame.
+InputError timesNotIncreasing(const std::string& where, double time, double previous) {
+  return InputError(where + " at t = " + timeText(time) +
+                    " s does not follow the one before it (t = " + timeText(previous) +
+                    " s); a trajectory's times must increase: remove the repeated or "
+                    "out-of-order snapshots, or write the trajectory again with flock2 run");
+}
+
 // The snapshots of trajectory.csv with from <= t <= to, every bird, continuous in time.
 FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double from, double to,
                            Progress& progress) {
@@ -78,7 +87,7 @@ FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double 
   FlockTracks tracks;
   std::vector<Vec3> p, v, w;
   std::vector<Quat> q;
-  double step = kNaN, time = 0, previous_step = kNaN;
+  double step = kNaN, time = 0;
   auto flush = [&] {
     if (p.empty()) return;
     if (time >= from - 1e-9 && time <= to + 1e-9) {
@@ -97,15 +106,13 @@ FlockTracks readTrajectory(const fs::path& file, const PeriodicBox& box, double 
   while (csv.next(row)) {
     if (row[std::size_t(c_step)] != step) {
       flush();
+      const bool first = std::isnan(step);
       const double previous = time;
       step = row[std::size_t(c_step)], time = row[std::size_t(c_time)];
-      if (!std::isnan(previous_step) && !(time > previous)) {
-        throw InputError(file.string() + ":" + std::to_string(csv.line()) +
-                         ": the snapshot at t = " + timeText(time) +
-                         " s does not follow the one before it (t = " + timeText(previous) +
-                         " s); a trajectory's times must increase");
+      if (!first && !(time > previous)) {
+        throw timesNotIncreasing(
+            file.string() + ":" + std::to_string(csv.line()) + ": the snapshot", time, previous);
       }
-      previous_step = step;
       if (time > to + 1e-9) break;
     }
     if (row[std::size_t(c_bird)] != double(p.size())) {
@@ -138,10 +145,8 @@ FlockTracks readH5mdTrajectory(const fs::path& file, const PeriodicBox& box, dou
   for (std::size_t k = 0; k < h5.frames(); ++k) {
     const double time = h5.times()[k];
     if (k > 0 && !(time > h5.times()[k - 1])) {
-      throw InputError(file.string() + ": frame " + std::to_string(k) +
-                       " (from 0) at t = " + timeText(time) +
-                       " s does not follow the one before it (t = " + timeText(h5.times()[k - 1]) +
-                       " s); a trajectory's times must increase");
+      throw timesNotIncreasing(file.string() + ": frame " + std::to_string(k) + " (from 0)", time,
+                               h5.times()[k - 1]);
     }
     if (time < from - 1e-9) continue;
     if (time > to + 1e-9) break;
