@@ -102,15 +102,19 @@ flock2_cli_test(cli.waves_small 0 ".*waves outputs complete"
 
 # An attitude servo too fast for its step is refused at load, naming dt, the bandwidth and the fix.
 flock2_cli_test(cli.exit2_attitude_too_fast_for_dt 2
-  "error: --set flight.attitude_bandwidth: \\[flight\\] attitude_bandwidth: 400.0 at dt 0.005 s \\(scenes/quick.toml:[0-9]+:[0-9]+\\) is too fast for the step to integrate: .*lower attitude_bandwidth below 9.13 or dt below 0.000114 s"
+  "error: --set flight.attitude_bandwidth: \\[flight\\] attitude_bandwidth: 400.0 at dt 0.005 s \\(scenes/quick.toml:[0-9]+:[0-9]+\\) is too fast for the step to integrate: .*lower attitude_bandwidth below 14 or dt below 0.000174 s"
   ${FLOCK2} run scenes/quick.toml --set flight.attitude_bandwidth=400)
+# An explicit servo above its limit but within the implicit one's: the message names that too.
+flock2_cli_test(cli.exit2_attitude_names_the_implicit_servo 2
+  "error: --set flight.attitude_bandwidth: \\[flight\\] attitude_bandwidth: 12.0 at dt 0.005 s .*above the stable 1.179. lower attitude_bandwidth below 9.13 or dt below 0.00381 s, or set attitude_servo = \"implicit\""
+  ${FLOCK2} run scenes/quick.toml --set flight.attitude_servo=explicit flight.attitude_bandwidth=12)
 # An unstable scene stops with the bird, step, time and quantity that went non-finite, exit code
-# 1. (A servo with almost no damping, 0.02, passes the load's linear check but diverges through
-# the nonlinear terms within about a second.)
+# 1. (An explicit servo with almost no damping, 0.02, passes the load's linear check but diverges
+# through the nonlinear terms within about a second.)
 flock2_cli_test(cli.non_finite_stops 1
   "[^\n]*\n.*the run stopped: non-finite [a-z ]+ of bird [0-9]+ at step [0-9]+ \\(t = "
   ${FLOCK2} run scenes/quick.toml --quiet --out ${OUT}/run-unstable
-  --set flight.attitude_bandwidth=12 flight.attitude_damping=0.02 simulation.duration=5
+  --set flight.attitude_servo=explicit flight.attitude_bandwidth=12 flight.attitude_damping=0.02 simulation.duration=5
   simulation.settle_time=1)
 
 # Command-line mistakes are one-line errors with exit code 2, each naming what was typed (and,

@@ -1,6 +1,7 @@
 // The flight model flown in Bullet: analytic checks of the physics.
 #include "flock2/bullet/flock.hpp"
 #include "flock2/bullet/turn_demand_source.hpp"
+#include "flock2/flight/attitude_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -128,6 +129,44 @@ TEST(Flock, NinetyDegreeTurnCompletesBankedWithMomentumFromForcesOnly) {
   EXPECT_LT(max_error, 2.0 / kDeg);  // stays on the new heading
   // No hidden velocity writes: the momentum change is the impulse of the applied forces.
   EXPECT_LT((dp - impulse).norm(), 1e-4 * dp.norm());
+}
+
+// The implicit servo (flight.attitude_servo) at a bandwidth the explicit one cannot step at
+// dt 5 ms (its limit is 9.1 with the defaults; the scene loader refuses more): the 90 degree
+// turn still completes, banked, without overshoot.
+TEST(Flock, TheImplicitServoFliesANinetyDegreeTurnAtABandwidthTheExplicitOneCannotStep) {
+  FlightParams p;
+  p.attitude_servo = AttitudeServo::kImplicit;
+  p.attitude_bandwidth = 12.0;
+  ASSERT_TRUE(attitudeStepCheck(FlightModel(p), kDt).stable());
+  FlightParams e = p;
+  e.attitude_servo = AttitudeServo::kExplicit;
+  ASSERT_FALSE(attitudeStepCheck(FlightModel(e), kDt).stable());
+  testing::TestWorld w;
+  Flock flock(w.world, p);
+  HeadingHold hold;
+  flock.setDemandSource(&hold);
+  flock.addBird({Vec3(0, 50, 0), Vec3(10, 0, 0)});
+  hold.setTarget(0, kPi / 2);
+  double done = -1, max_bank = 0, min_height = 50, max_error = 0;
+  for (int i = 0; i < 800; ++i) {  // 4 s
+    step(w);
+    const btVector3 v = flock.body(0).getLinearVelocity();
+    const double heading = std::atan2(v.z(), v.x());
+    if (done < 0 && std::abs(heading - kPi / 2) < 2.0 / kDeg) done = (i + 1) * kDt;
+    if (done >= 0) max_error = std::max(max_error, std::abs(heading - kPi / 2));
+    max_bank = std::max(max_bank, bankAngleOf(BodyFrame::of(flock.snapshot().orientation[0])));
+    min_height = std::min(min_height, double(flock.body(0).getCenterOfMassPosition().y()));
+  }
+  std::printf(
+      "[measured] 90 deg turn, implicit servo at bandwidth 12: within 2 deg at %.3f s, max bank "
+      "%.1f deg, height lost %.3f m, overshoot after %.2f deg\n",
+      done, max_bank * kDeg, 50 - min_height, max_error * kDeg);
+  ASSERT_GT(done, 0);
+  EXPECT_LT(done, 2.0);
+  EXPECT_GT(max_bank, 20.0 / kDeg);
+  EXPECT_LT(50 - min_height, 3.0);
+  EXPECT_LT(max_error, 2.0 / kDeg);
 }
 
 TEST(Flock, ASustainedLevelTurnBanksByAtanVOmegaOverGAndHoldsHeight) {

@@ -104,11 +104,35 @@ TEST(ControlTorque, DrivesTheBodyTowardTheTarget) {
   AttitudeTarget t;
   t.orientation = Quat(Eigen::AngleAxisd(0.1, Vec3::UnitX())) * s.orientation;  // roll right
   const Mat3 inertia = worldInertia(model, s.orientation);
-  const Vec3 tau = controlTorque(model, s, t, inertia, Vec3::UnitX(), 0.0);
+  const Vec3 tau = controlTorque(model, s, t, inertia, Vec3::UnitX(), 0.0, kDt);
   // omega_n^2 I_roll theta = 400 * 1.5e-4 * 0.1 about +x.
   EXPECT_NEAR(tau.x(), 400.0 * 1.5e-4 * 0.1, 1e-9);
   EXPECT_NEAR(tau.y(), 0.0, 1e-12);
   EXPECT_NEAR(tau.z(), 0.0, 1e-12);
+}
+
+TEST(ControlTorque, TheImplicitServoActsOnTheErrorPredictedAtTheEndOfTheStep) {
+  FlightParams p = appendixAFlightParams();  // omega_n = 20 rad/s, zeta 1
+  p.attitude_servo = AttitudeServo::kImplicit;
+  const FlightModel model(p);
+  const BodyState s = levelAt(10.0);
+  const Mat3 inertia = worldInertia(model, s.orientation);
+  const double k = 400.0, c = 40.0, i_roll = 1.5e-4;
+  // A roll error of 0.1 rad: k I theta / (1 + c dt + k dt^2).
+  AttitudeTarget t;
+  t.orientation = Quat(Eigen::AngleAxisd(0.1, Vec3::UnitX())) * s.orientation;
+  const double d = 1.0 + c * kDt + k * kDt * kDt;
+  EXPECT_NEAR(controlTorque(model, s, t, inertia, Vec3::UnitX(), 0.0, kDt).x(),
+              k * i_roll * 0.1 / d, 1e-12);
+  // As dt -> 0 it is the explicit law's k I theta.
+  EXPECT_NEAR(controlTorque(model, s, t, inertia, Vec3::UnitX(), 0.0, 1e-9).x(), k * i_roll * 0.1,
+              1e-9);
+  // A rate error alone, 1 rad/s of roll asked for: (k dt + c) I u / (1 + c dt + k dt^2).
+  AttitudeTarget rate;
+  rate.orientation = s.orientation;
+  rate.angular_velocity = Vec3(1.0, 0, 0);
+  EXPECT_NEAR(controlTorque(model, s, rate, inertia, Vec3::UnitX(), 0.0, kDt).x(),
+              (k * kDt + c) * i_roll / d, 1e-12);
 }
 
 TEST(AttitudeTarget, TheTargetRateStaysBoundedAsTheAirspeedGoesToZero) {
@@ -171,6 +195,43 @@ TEST(AttitudeStepCheck, TheLimitIsWhereTheSteppedServoStartsToGrow) {
   EXPECT_TRUE(attitudeStepCheck(FlightModel(p), kDt).stable());
   p.attitude_bandwidth = 1.001 * c.max_bandwidth;
   EXPECT_FALSE(attitudeStepCheck(FlightModel(p), kDt).stable());
+}
+
+// The same oscillator with the servo's part (w_s^2, 2 zeta w_s) acting on the state predicted
+// at the end of the step and the weathercock part (w_w^2) on its start: |x| + |v| / w after n
+// steps from x = 1.
+double implicitOscillatorAfter(double w_s, double w_w, double zeta, double dt, int steps) {
+  double x = 1, v = 0;
+  const double k = w_s * w_s, c = 2 * zeta * w_s;
+  for (int i = 0; i < steps; ++i) {
+    const double a = -(k * (x + dt * v) + c * v) / (1 + c * dt + k * dt * dt) - w_w * w_w * x;
+    v += dt * a;
+    x += dt * v;
+  }
+  return std::abs(x) + std::abs(v) / std::sqrt(k + w_w * w_w);
+}
+
+TEST(AttitudeStepCheck, TheImplicitServoIsLimitedOnlyByTheWeathercockTorque) {
+  FlightParams p = appendixAFlightParams();
+  p.attitude_servo = AttitudeServo::kImplicit;
+  const AttitudeStepCheck c = attitudeStepCheck(FlightModel(p), kDt);
+  const double w_w = 20 * std::sqrt(0.7) * 18.0 / FlightModel(p).trimSpeed();  // at max_speed
+  EXPECT_TRUE(c.stable());
+  // Just inside the limit the stepped mode decays; just outside it grows.
+  EXPECT_LT(implicitOscillatorAfter(20, w_w, 1.0, 0.99 * c.max_dt, 4000), 1.0);
+  EXPECT_GT(implicitOscillatorAfter(20, w_w, 1.0, 1.01 * c.max_dt, 4000), 1.0);
+  // Its limit is above the explicit servo's: a bandwidth the explicit one cannot step is stable.
+  FlightParams e = appendixAFlightParams();
+  const AttitudeStepCheck explicit_check = attitudeStepCheck(FlightModel(e), kDt);
+  EXPECT_GT(c.max_bandwidth, 1.2 * explicit_check.max_bandwidth);
+  p.attitude_bandwidth = e.attitude_bandwidth = 1.1 * explicit_check.max_bandwidth;
+  EXPECT_FALSE(attitudeStepCheck(FlightModel(e), kDt).stable());
+  EXPECT_TRUE(attitudeStepCheck(FlightModel(p), kDt).stable());
+  // Without the weathercock torque nothing limits it.
+  p.dynamic_stability = 0;
+  p.attitude_bandwidth = 1e3;
+  EXPECT_TRUE(attitudeStepCheck(FlightModel(p), kDt).stable());
+  EXPECT_TRUE(std::isinf(attitudeStepCheck(FlightModel(p), kDt).max_bandwidth));
 }
 
 }  // namespace

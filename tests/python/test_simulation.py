@@ -85,15 +85,18 @@ def test_views_are_read_only_and_copies_are_yours():
     assert sim.positions.shape == (200, 3) and sim.positions.dtype == np.float64
     assert sim.visible_counts.dtype == np.int32
     assert sim.boundary_flags.dtype == np.bool_
-    # Unit quaternions, w first; lift holds about the weight, thrust is forward.
+    # Unit quaternions, w first; thrust is forward.
     q = sim.orientations
     assert np.allclose(np.linalg.norm(q, axis=1), 1.0)
-    assert np.allclose(sim.lift[:, 1].mean(), 0.08 * 9.8, rtol=0.2)
     assert (np.einsum("ij,ij->i", sim.thrust, sim.velocities) > 0).all()
     # A view shows the buffer: taken again after a step it holds the new state.
     before = sim.positions.copy()
     sim.step(1)
     assert not np.array_equal(before, sim.positions)
+    # Past the spawn's pull-up (lift 1.2-1.23 times the weight over the first 20 steps), at 1 s
+    # the lift holds about the weight (0.94-0.95 of it, measured).
+    sim.step(197)
+    assert np.allclose(sim.lift[:, 1].mean(), 0.08 * 9.8, rtol=0.1)
 
 
 def test_a_recording_run_stops_at_its_duration_and_bad_arguments_are_errors(tmp_path):

@@ -102,7 +102,7 @@ std::uint64_t fingerprint(const std::string& bytes) {
 // The golden fingerprint of this suite's 500-bird, 6 s run (final_state.csv). A change that
 // alters the model's results on purpose updates it here and says so in CHANGELOG.md; a change
 // that was meant to leave results alone must not.
-constexpr std::uint64_t kGoldenFinalState = 0xd3db3d5137dfd99eull;
+constexpr std::uint64_t kGoldenFinalState = 0x49d449a35c882052ull;
 
 TEST_F(SceneRunTest, TheFinalStateMatchesTheGoldenFingerprint) {
   const std::uint64_t got = fingerprint(slurp(one_ / "final_state.csv"));
@@ -411,9 +411,11 @@ series_interval = 0.1
 
 // Section 3.4 at 2 x 300 birds: the default mixes less than the Reynolds baseline, and under a
 // bound that Appendix A's flight law (k_r 250 ms, constant thrust) does not meet. Measured: the
-// default 0.129 (seed 1; 0.096-0.180 over seeds 1-4), Reynolds 0.42 (0.41-0.43), the old flight
-// law 0.343 (0.31-0.36). The paper's target (below 0.05) is met at the scene's size, 2 x 5,000
-// birds (README "Collision"), not at this one.
+// default 0.110 (seed 1; 0.092-0.160 over seeds 1-4 of docs/murmuration/head-on-600.toml;
+// stop 32's explicit servo 0.129 here), Reynolds 0.42 (0.41-0.43), the old flight law 0.343
+// (0.31-0.36). The paper's
+// target (below 0.05) is met at the scene's size, 2 x 5,000 birds (README "Collision"), not at
+// this one.
 TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
   const double flock2 = peakHeadOnMixing("");
   const double reynolds = peakHeadOnMixing("model = \"reynolds\"");
@@ -426,9 +428,11 @@ TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
 
 // The demo scene (scenes/quick.toml: 1,000 birds, random headings) flown 30 s with the defaults,
 // k_r 70 ms (the author's program's turn time constant) with the speed hold
-// (docs/murmuration/readings.md, "The speed hold with k_r 70 ms"). Measured, largest cluster over
-// 20-30 s: 0.95 / 0.75 / 0.85 (seeds 1-3), at 30 s 0.99 (seed 1); Appendix A's flight law
-// (k_r 0.25 s, constant thrust; the default before stop 23) 0.43 / 0.63 / 0.56.
+// (docs/murmuration/readings.md, "The speed hold with k_r 70 ms") and the implicit servo at
+// 100 rad/s (stop 33). Measured, largest cluster over 20-30 s: 0.862 / 0.846 / 0.914 (seeds
+// 1-3), at 30 s 0.634 (seed 1; ten seeds: 81.1 % over 20-30 s, seed 5 under 0.6 at 30 s);
+// stop 32's explicit servo 0.849 / 0.954 / 0.957, 0.981; Appendix A's flight law (k_r 0.25 s,
+// constant thrust; the default before stop 23) 0.43 / 0.63 / 0.56.
 TEST(SceneRunMurmuration, TheDemoGathersIntoOneFlock) {
   const std::vector<std::string> set = {"simulation.duration=30.0", "output.final_state=false"};
   const Scene scene = loadScene(fs::path(FLOCK2_SOURCE_DIR) / "scenes/quick.toml", set);
@@ -475,6 +479,7 @@ settle_time = 0.5
 [flight]
 reaction_time = 0.25     # s, Appendix A: the blow-up below is timed for its 48 rad/s servo
 attitude_bandwidth = 12.0
+attitude_servo = "explicit"
 attitude_damping = 0.02
 [output]
 trajectory_every = 20

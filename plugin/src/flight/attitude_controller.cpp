@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace flock2 {
 namespace {
@@ -116,19 +117,55 @@ AttitudeTarget attitudeTarget(const FlightModel& model, const BodyState& state,
   return t;
 }
 
+namespace {
+
+// Whether one mode, stepped as Bullet steps a body (v += dt a; x += dt v), decays, with
+// a = -(k_i (x + dt v) + c_i v) / (1 + c_i dt + k_i dt^2) - k_e x - c_e v: the implicit gains
+// act on the predicted end of the step, the explicit ones on its start. The step's matrix
+// [[1 + dt A, dt B], [A, B]] has det B and trace 1 + dt A + B; both eigenvalues are inside
+// the unit circle iff |B| < 1 and |1 + dt A + B| < 1 + B (Jury).
+bool steppedModeDecays(double k_i, double c_i, double k_e, double c_e, double dt) {
+  const double d = 1.0 + c_i * dt + k_i * dt * dt;
+  const double a = -dt * (k_i / d + k_e);
+  const double b = 1.0 - dt * (k_i * dt + c_i) / d - dt * c_e;
+  const double trace = 1.0 + dt * a + b;
+  return std::abs(b) < 1.0 && std::abs(trace) < 1.0 + b;
+}
+
+}  // namespace
+
 AttitudeStepCheck attitudeStepCheck(const FlightModel& model, double dt) {
   const FlightParams& p = model.params();
   const double omega_n = model.attitudeFrequency();
   const double speed_ratio = p.max_speed / model.trimSpeed();
   // Every stiffness is a multiple of omega_n^2, so the stiffest mode scales with the bandwidth.
-  const double stiffness_factor = std::sqrt(1.0 + p.dynamic_stability * speed_ratio * speed_ratio);
+  const double weathercock = p.dynamic_stability * speed_ratio * speed_ratio;  // / omega_n^2
+  const double stiffness_factor = std::sqrt(1.0 + weathercock);
   AttitudeStepCheck c;
   c.omega = omega_n * stiffness_factor;
   c.omega_dt = c.omega * dt;
-  const double zeta = p.attitude_damping / stiffness_factor;
-  c.limit = 2.0 / (zeta + std::sqrt(zeta * zeta + 1.0));
-  c.max_dt = c.limit / c.omega;
-  c.max_bandwidth = p.attitude_bandwidth * c.limit / c.omega_dt;
+  // x = omega_n dt at which the stiffest mode stops decaying.
+  double x_limit;
+  if (p.attitude_servo == AttitudeServo::kExplicit) {
+    const double zeta = p.attitude_damping / stiffness_factor;
+    x_limit = 2.0 / (zeta + std::sqrt(zeta * zeta + 1.0)) / stiffness_factor;
+  } else {
+    // The servo is stable at any x; the explicit weathercock torque is not: bisect (the mode
+    // decays below the limit and grows above it).
+    const auto decays = [&](double x) {
+      return steppedModeDecays(x * x, 2.0 * p.attitude_damping * x, weathercock * x * x, 0.0, 1.0);
+    };
+    double lo = 0.0, hi = 1e3;
+    if (decays(hi)) {
+      x_limit = std::numeric_limits<double>::infinity();
+    } else {
+      for (int i = 0; i < 200; ++i) (decays(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+      x_limit = lo;
+    }
+  }
+  c.limit = x_limit * stiffness_factor;
+  c.max_dt = x_limit / omega_n;
+  c.max_bandwidth = p.attitude_bandwidth * x_limit / (omega_n * dt);
   return c;
 }
 
@@ -146,12 +183,19 @@ Vec3 stabilityTorque(const FlightModel& model, const BodyFrame& frame, const Mat
 }
 
 Vec3 controlTorque(const FlightModel& model, const BodyState& state, const AttitudeTarget& target,
-                   const Mat3& inertia, const Vec3& flow, double q) {
+                   const Mat3& inertia, const Vec3& flow, double q, double dt) {
   const double omega_n = model.attitudeFrequency();
-  const double zeta = model.params().attitude_damping;
+  const double k = omega_n * omega_n;
+  const double c = 2.0 * model.params().attitude_damping * omega_n;
   const Vec3 error = rotationVector(target.orientation * state.orientation.conjugate());
-  const Vec3 accel = omega_n * omega_n * error +
-                     2.0 * zeta * omega_n * (target.angular_velocity - state.angular_velocity);
+  const Vec3 rate_error = target.angular_velocity - state.angular_velocity;
+  Vec3 accel;
+  if (model.params().attitude_servo == AttitudeServo::kExplicit) {
+    accel = k * error + c * rate_error;
+  } else {
+    // The gains on the error and rate error predicted at the end of the substep (stable PD).
+    accel = (k * (error + dt * rate_error) + c * rate_error) / (1.0 + c * dt + k * dt * dt);
+  }
   const Vec3& w = state.angular_velocity;
   const Vec3 restoring_at_target =
       stabilityTorque(model, BodyFrame::of(target.orientation), inertia, flow, q);

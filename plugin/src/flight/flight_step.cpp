@@ -15,7 +15,7 @@ FlightOutput fly(const FlightModel& model, const BodyState& state, const TurnDem
   const Mat3 inertia = worldInertia(model, state.orientation);
   const double q = out.aero.dynamic_pressure;
   out.restoring_torque = stabilityTorque(model, frame, inertia, flow, q);
-  out.torque = controlTorque(model, state, out.target, inertia, flow, q) + out.restoring_torque;
+  out.torque = controlTorque(model, state, out.target, inertia, flow, q, dt) + out.restoring_torque;
   return out;
 }
 
@@ -42,7 +42,7 @@ ForceFlight flyByForce(const FlightModel& model, const BodyState& state, const V
           ? Vec3(dir.cross(out.flight.force / p.mass) / state.velocity.norm())
           : Vec3::Zero();
   const Mat3 inertia = worldInertia(model, state.orientation);
-  out.flight.torque = controlTorque(model, state, attitude, inertia, dir, 0.0);
+  out.flight.torque = controlTorque(model, state, attitude, inertia, dir, 0.0, dt);
   return out;
 }
 

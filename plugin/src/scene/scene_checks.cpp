@@ -20,13 +20,21 @@ void checkAttitudeStep(const FlightModel& model, double dt, const TableReader& f
   char limits[160];
   std::snprintf(limits, sizeof limits, "lower attitude_bandwidth below %.3g or dt below %.3g s",
                 c.max_bandwidth, c.max_dt);
+  // The implicit servo steps only the weathercock torque explicitly: name it when it would do.
+  std::string implicit_hint;
+  if (model.params().attitude_servo == AttitudeServo::kExplicit) {
+    FlightParams p = model.params();
+    p.attitude_servo = AttitudeServo::kImplicit;
+    if (attitudeStepCheck(FlightModel(p), dt).stable())
+      implicit_hint = ", or set attitude_servo = \"implicit\"";
+  }
   ctx.error(flight.whereOf("attitude_bandwidth"),
             flight.label("attitude_bandwidth") + fmt(model.params().attitude_bandwidth) +
                 " at dt " + fmt(dt) + " s (" + sim.whereOf("dt") +
                 ") is too fast for the step to integrate: the attitude servo's stiffest mode, " +
                 fmt(std::round(c.omega * 10) / 10) + " rad/s at max_speed, times dt is " +
                 fmt(std::round(c.omega_dt * 1000) / 1000) + ", above the stable " +
-                fmt(std::round(c.limit * 1000) / 1000) + "; " + limits);
+                fmt(std::round(c.limit * 1000) / 1000) + "; " + limits + implicit_hint);
 }
 
 }  // namespace

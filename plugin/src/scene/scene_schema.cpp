@@ -39,6 +39,8 @@ FLOCK2_NAMES(BearingFrame, {BearingFrame::kBody, "body"}, {BearingFrame::kMotion
              {BearingFrame::kHead, "head"})
 FLOCK2_NAMES(TargetRule, {TargetRule::kNearest, "nearest"}, {TargetRule::kPeripheral, "peripheral"},
              {TargetRule::kIsolated, "isolated"})
+FLOCK2_NAMES(AttitudeServo, {AttitudeServo::kExplicit, "explicit"},
+             {AttitudeServo::kImplicit, "implicit"})
 FLOCK2_NAMES(TrajectoryFormat, {TrajectoryFormat::kCsv, "csv"}, {TrajectoryFormat::kH5md, "h5md"})
 #undef FLOCK2_NAMES
 

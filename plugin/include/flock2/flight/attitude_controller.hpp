@@ -56,16 +56,19 @@ Vec3 stabilityTorque(const FlightModel& model, const BodyFrame& frame, const Mat
 
 /// The bird's own control torque [N m]: a PD law on the orientation error with gains from k_r
 /// (omega_n^2, 2 zeta omega_n), feed-forward of the target rate, gyroscopic compensation, and
-/// cancellation of the restoring torque at the target attitude.
+/// cancellation of the restoring torque at the target attitude. Under AttitudeServo::kImplicit
+/// the gains act on the error predicted at the end of the substep `dt` [s] (unused otherwise).
 Vec3 controlTorque(const FlightModel& model, const BodyState& state, const AttitudeTarget& target,
                    const Mat3& world_inertia, const Vec3& airflow_direction,
-                   double dynamic_pressure);
+                   double dynamic_pressure, double dt);
 
 /// Whether a substep `dt` [s] integrates the attitude servo stably. Bullet's semi-implicit
 /// Euler step of a damped oscillator x'' = -w^2 x - 2 zeta w x' is stable for
 /// w dt < 2 / (zeta + sqrt(zeta^2 + 1)) (its two eigenvalues inside the unit circle). The
 /// stiffest mode is the servo plus the weathercock torque at max_speed:
-/// w^2 = omega_n^2 (1 + k_s (v_max / v_trim)^2), with damping zeta omega_n / w.
+/// w^2 = omega_n^2 (1 + k_s (v_max / v_trim)^2), with damping zeta omega_n / w. Under
+/// AttitudeServo::kImplicit only the weathercock part is stepped explicitly, and the limit is
+/// where that mode stops decaying (infinite with k_s = 0).
 struct AttitudeStepCheck {
   double omega = 0;          ///< w, the stiffest mode [rad/s]
   double omega_dt = 0;       ///< w dt

@@ -16,6 +16,19 @@ struct BodyInertia {
   double pitch = 1.5e-4;
 };
 
+/// How the attitude servo's PD law meets Bullet's substep (flight.attitude_servo).
+enum class AttitudeServo {
+  /// The gains act on the state at the start of the substep (a textbook PD law). Bullet's
+  /// semi-implicit Euler step then limits omega_n dt, and near that limit the damping rings at
+  /// the step's Nyquist frequency (docs/murmuration/readings.md, stop 27).
+  kExplicit,
+  /// The gains act on the state predicted at the end of the substep, the stable PD law of Tan,
+  /// Liu & Turk 2011 (IEEE CG&A 31(4)): alpha = (k (e + dt u) + c u) / (1 + c dt + k dt^2),
+  /// e the orientation error, u the rate error. The same law as dt -> 0; stable at any servo
+  /// bandwidth (the weathercock torque, stepped explicitly, still limits dt). Ours.
+  kImplicit,
+};
+
 /// Flight parameters: aerodynamics, thrust, speed band and the attitude controller.
 /// Build a FlightModel from it once; the step reads only the FlightModel.
 struct FlightParams {
@@ -68,10 +81,16 @@ struct FlightParams {
   /// torque toward the direction of motion, as a fraction of the attitude servo's stiffness at
   /// trim dynamic pressure; it scales with dynamic pressure.
   double dynamic_stability = 0.7;
-  /// Attitude servo natural frequency times k_r (ours: 5, so the body settles 5x faster than the
-  /// heading it follows: omega_n = 71 rad/s at k_r = 70 ms, 20 rad/s at 250 ms).
-  double attitude_bandwidth = 5.0;
+  /// Attitude servo natural frequency times k_r (ours: omega_n = 100 rad/s at k_r = 70 ms). 7
+  /// since stop 33, fitted with the implicit servo to the murmuration's acceptance targets
+  /// (seeds 1-3: flock, polarization, shape) and the demo's (ten seeds); 5 before
+  /// (docs/murmuration/readings.md, stops 32-33).
+  double attitude_bandwidth = 7.0;
   double attitude_damping = 1.0;  ///< damping ratio zeta of the attitude servo (ours: critical)
+  /// Whether the servo's gains act on the substep's start or its predicted end (ours). Implicit
+  /// since stop 33: the explicit law rings at the step near its limit, which at bandwidth 7 made
+  /// the angular acceleration's bands 190x larger (readings.md, stop 33).
+  AttitudeServo attitude_servo = AttitudeServo::kImplicit;
   /// Gain of the path-levelling pitch demand, -level_gain * gamma added to the pitch demand
   /// (gamma = flight-path angle). Ours; it plays the role of the author's pitch_decay
   /// (docs/design.md, "The author's program"): with no pitch demand a bird flies level.
@@ -79,11 +98,15 @@ struct FlightParams {
 };
 
 /// The paper's Appendix A flight values taken literally: the defaults but for k_r 250 ms and
-/// no speed hold (the two defaults that differ from it; README, "Constants that differ").
+/// no speed hold (the two defaults that differ from it; README, "Constants that differ"), flown
+/// by the servo of the project's first 32 stops (explicit, bandwidth 5: Appendix A has no servo),
+/// so that what was measured with this flight law stands (the falcon flies it too).
 inline FlightParams appendixAFlightParams() {
   FlightParams p;
   p.reaction_time = 0.25;    // s, Appendix A
   p.cruise_hold_time = 0.0;  // the paper's thrust law: k_power inside the band
+  p.attitude_bandwidth = 5.0;
+  p.attitude_servo = AttitudeServo::kExplicit;
   return p;
 }
 

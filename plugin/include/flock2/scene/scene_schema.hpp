@@ -34,6 +34,7 @@ std::span<const NamedValue<AvoidFalloff>> names(AvoidFalloff);
 std::span<const NamedValue<BoundaryWeight>> names(BoundaryWeight);
 std::span<const NamedValue<BearingFrame>> names(BearingFrame);
 std::span<const NamedValue<TargetRule>> names(TargetRule);
+std::span<const NamedValue<AttitudeServo>> names(AttitudeServo);
 std::span<const NamedValue<TrajectoryFormat>> names(TrajectoryFormat);
 
 /// The scene file's name of an enum value ("flock2" for SceneModel::kFlock2).
