@@ -111,9 +111,9 @@ void flightKeys(V& v, FlightParams& f, double& stall_angle_deg) {
   v.number("attitude_damping", f.attitude_damping, above(0), "",
            "zeta of the attitude servo (ours: critical)");
   v.choice("attitude_servo", f.attitude_servo,
-           "the servo's PD gains act on the substep's start (\"explicit\") or on its predicted "
-           "end (\"implicit\", the stable PD law of Tan et al. 2011: no step limit of its own, "
-           "no ringing near it); ours");
+           "the servo's PD gains act on the substep's start (\"explicit\") or on its "
+           "predicted end (\"implicit\", after the stable PD law of Tan et al. 2011: no step "
+           "limit of its own, no ringing near it); ours");
   v.number("level_gain", f.level_gain, atLeast(0), "",
            "path-levelling pitch demand -gain gamma (ours)");
 }

@@ -22,10 +22,12 @@ enum class AttitudeServo {
   /// semi-implicit Euler step then limits omega_n dt, and near that limit the damping rings at
   /// the step's Nyquist frequency (docs/murmuration/readings.md, stop 27).
   kExplicit,
-  /// The gains act on the state predicted at the end of the substep, the stable PD law of Tan,
-  /// Liu & Turk 2011 (IEEE CG&A 31(4)): alpha = (k (e + dt u) + c u) / (1 + c dt + k dt^2),
-  /// e the orientation error, u the rate error. The same law as dt -> 0; stable at any servo
-  /// bandwidth (the weathercock torque, stepped explicitly, still limits dt). Ours.
+  /// The gains act on the state predicted at the end of the substep, after the stable PD law of
+  /// Tan, Liu & Turk 2011 (IEEE CG&A 31(4)), the error predicted as Bullet steps the body (which
+  /// adds k dt^2 to their 1 + c dt): alpha = (k (e + dt u) + c u) / (1 + c dt + k dt^2), e the
+  /// orientation error, u the rate error. The same law as dt -> 0; the servo has no step limit
+  /// of its own, and only the weathercock torque, stepped explicitly, limits dt (bandwidth 14
+  /// at dt 5 ms, against the explicit law's 9.13). Ours.
   kImplicit,
 };
 
@@ -89,7 +91,7 @@ struct FlightParams {
   double attitude_damping = 1.0;  ///< damping ratio zeta of the attitude servo (ours: critical)
   /// Whether the servo's gains act on the substep's start or its predicted end (ours). Implicit
   /// since stop 33: the explicit law rings at the step near its limit, which at bandwidth 7 made
-  /// the angular acceleration's bands 190x larger (readings.md, stop 33).
+  /// the angular acceleration's low band 190x larger (readings.md, stop 33).
   AttitudeServo attitude_servo = AttitudeServo::kImplicit;
   /// Gain of the path-levelling pitch demand, -level_gain * gamma added to the pitch demand
   /// (gamma = flight-path angle). Ours; it plays the role of the author's pitch_decay
