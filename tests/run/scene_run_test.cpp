@@ -413,9 +413,8 @@ series_interval = 0.1
 // bound that Appendix A's flight law (k_r 250 ms, constant thrust) does not meet. Measured: the
 // default 0.110 (seed 1; 0.092-0.160 over seeds 1-4 of docs/murmuration/head-on-600.toml;
 // stop 32's explicit servo 0.119), Reynolds 0.42 (0.41-0.43), the old flight law 0.343
-// (0.31-0.36). The paper's
-// target (below 0.05) is met at the scene's size, 2 x 5,000 birds (README "Collision"), not at
-// this one.
+// (0.31-0.36). The paper's target (below 0.05) is met at the scene's size, 2 x 5,000 birds
+// (README "Collision"), not at this one.
 TEST(SceneRunCollision, HeadOnTheDefaultMixesLessThanReynolds) {
   const double flock2 = peakHeadOnMixing("");
   const double reynolds = peakHeadOnMixing("model = \"reynolds\"");

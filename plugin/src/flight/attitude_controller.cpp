@@ -120,14 +120,14 @@ AttitudeTarget attitudeTarget(const FlightModel& model, const BodyState& state,
 namespace {
 
 // Whether one mode, stepped as Bullet steps a body (v += dt a; x += dt v), decays, with
-// a = -(k_i (x + dt v) + c_i v) / (1 + c_i dt + k_i dt^2) - k_e x - c_e v: the implicit gains
-// act on the predicted end of the step, the explicit ones on its start. The step's matrix
+// a = -(k_i (x + dt v) + c_i v) / (1 + c_i dt + k_i dt^2) - k_e x: the implicit gains act on
+// the predicted end of the step, the explicit stiffness k_e on its start. The step's matrix
 // [[1 + dt A, dt B], [A, B]] has det B and trace 1 + dt A + B; both eigenvalues are inside
 // the unit circle iff |B| < 1 and |1 + dt A + B| < 1 + B (Jury).
-bool steppedModeDecays(double k_i, double c_i, double k_e, double c_e, double dt) {
+bool steppedModeDecays(double k_i, double c_i, double k_e, double dt) {
   const double d = 1.0 + c_i * dt + k_i * dt * dt;
   const double a = -dt * (k_i / d + k_e);
-  const double b = 1.0 - dt * (k_i * dt + c_i) / d - dt * c_e;
+  const double b = 1.0 - dt * (k_i * dt + c_i) / d;
   const double trace = 1.0 + dt * a + b;
   return std::abs(b) < 1.0 && std::abs(trace) < 1.0 + b;
 }
@@ -153,7 +153,7 @@ AttitudeStepCheck attitudeStepCheck(const FlightModel& model, double dt) {
     // The servo is stable at any x; the explicit weathercock torque is not: bisect (the mode
     // decays below the limit and grows above it).
     const auto decays = [&](double x) {
-      return steppedModeDecays(x * x, 2.0 * p.attitude_damping * x, weathercock * x * x, 0.0, 1.0);
+      return steppedModeDecays(x * x, 2.0 * p.attitude_damping * x, weathercock * x * x, 1.0);
     };
     double lo = 0.0, hi = 1e3;
     if (decays(hi)) {
